@@ -1,0 +1,325 @@
+//! Model parameters (SPEC sections 2, 3, 5, 6 and 8.2): one plain struct with the
+//! SPEC defaults, and the validation that names the parameter, its value and the
+//! allowed range.
+
+use std::fmt;
+
+/// Peak overpressure and positive-phase duration law (SPEC 3.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BlastModel {
+    /// Sadovskiy's empirical law (paper eqs. 2-3).
+    Sadovskiy,
+    /// Ps and tau given directly (the shock tube of paper section 7).
+    Constant,
+}
+
+/// Geometry of the diffracting wave over one sphere (SPEC 4.1 and 4.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WaveGeometry {
+    /// Planar convected wave at the sphere centre's Ps, tau and front speed.
+    Planar,
+    /// Each surface point at its own distance from the charge.
+    Spherical,
+}
+
+/// Blast wind (SPEC 3.5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WindModel {
+    None,
+    /// Dewey's fit without the exp(-T) decay (paper eq. 4).
+    Dewey,
+    /// Dewey's fit with the exp(-T) decay (paper eqs. 7-8), the default.
+    DeweyDecayed,
+}
+
+/// Internal integration method (SPEC section 6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolverKind {
+    /// Dormand-Prince 8(5,3) with error control, dense output and event location.
+    Adaptive,
+    /// The same 8th-order formula at a fixed step, no error control (real-time hosts).
+    FixedStep,
+}
+
+/// Every parameter of the model, with the SPEC defaults (`Parameters::default()`).
+/// Field names are the FMU variable names.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameters {
+    pub blast_enabled: bool,
+    pub charge_mass: f64,
+    pub blast_x: f64,
+    pub blast_y: f64,
+    pub blast_z: f64,
+    pub detonation_time: f64,
+    pub blast_model: BlastModel,
+    pub overpressure_scale: f64,
+    pub duration_coefficient: f64,
+    pub constant_peak_overpressure: f64,
+    pub constant_duration: f64,
+    pub front_speed_coefficient: f64,
+    pub front_speed_exponent: f64,
+    pub sound_speed: f64,
+    pub wave_geometry: WaveGeometry,
+    pub wind_model: WindModel,
+    pub body_radius: f64,
+    pub motor_radius: f64,
+    pub arm_length: f64,
+    pub body_mass: f64,
+    pub motor_mass: f64,
+    pub arm_mass: f64,
+    pub yaw_moment_coefficient: f64,
+    pub max_thrust: f64,
+    pub air_density: f64,
+    pub body_drag_coefficient: f64,
+    pub motor_drag_coefficient: f64,
+    pub gravity: f64,
+    pub initial_x: f64,
+    pub initial_y: f64,
+    pub initial_z: f64,
+    pub initial_vx: f64,
+    pub initial_vy: f64,
+    pub initial_vz: f64,
+    pub initial_roll: f64,
+    pub initial_pitch: f64,
+    pub initial_yaw: f64,
+    pub initial_p: f64,
+    pub initial_q: f64,
+    pub initial_r: f64,
+    pub solver: SolverKind,
+    pub solver_tolerance: f64,
+    pub solver_max_step: f64,
+    pub solver_step: f64,
+}
+
+/// Default initial position: d0 = 5 m on the ray theta_B = 90 deg, phi_B = 150 deg (SPEC 8.3).
+pub const DEFAULT_INITIAL_Y: f64 = 2.5;
+/// -5 cos(30 deg) = -2.5 sqrt(3).
+pub const DEFAULT_INITIAL_Z: f64 = -4.330127018922193;
+/// Hover thrust per rotor for the default vehicle, m g / 4 (SPEC 5).
+pub const HOVER_THRUST: f64 = 4.905;
+/// Default relative tolerance of the adaptive solver (meets SPEC 6; see tests/convergence).
+pub const DEFAULT_SOLVER_TOLERANCE: f64 = 1e-10;
+
+impl Default for Parameters {
+    fn default() -> Self {
+        Parameters {
+            blast_enabled: true,
+            charge_mass: 10.0,
+            blast_x: 0.0,
+            blast_y: 0.0,
+            blast_z: 0.0,
+            detonation_time: 0.0,
+            blast_model: BlastModel::Sadovskiy,
+            overpressure_scale: 1.0,
+            duration_coefficient: 1.0,
+            constant_peak_overpressure: 125e3,
+            constant_duration: 6e-3,
+            front_speed_coefficient: 1943.0,
+            front_speed_exponent: -1.397,
+            sound_speed: 343.0,
+            wave_geometry: WaveGeometry::Planar,
+            wind_model: WindModel::DeweyDecayed,
+            body_radius: 0.05,
+            motor_radius: 0.05,
+            arm_length: 0.15,
+            body_mass: 1.0,
+            motor_mass: 0.2,
+            arm_mass: 0.05,
+            yaw_moment_coefficient: 0.0,
+            max_thrust: 100.0,
+            air_density: 1.225,
+            body_drag_coefficient: 0.47,
+            motor_drag_coefficient: 0.47,
+            gravity: 9.81,
+            initial_x: 0.0,
+            initial_y: DEFAULT_INITIAL_Y,
+            initial_z: DEFAULT_INITIAL_Z,
+            initial_vx: 0.0,
+            initial_vy: 0.0,
+            initial_vz: 0.0,
+            initial_roll: 0.0,
+            initial_pitch: 0.0,
+            initial_yaw: 0.0,
+            initial_p: 0.0,
+            initial_q: 0.0,
+            initial_r: 0.0,
+            solver: SolverKind::Adaptive,
+            solver_tolerance: DEFAULT_SOLVER_TOLERANCE,
+            solver_max_step: 1e-3,
+            solver_step: 1e-5,
+        }
+    }
+}
+
+/// A refused parameter: which one, its value, and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError {
+    pub name: &'static str,
+    pub value: f64,
+    pub allowed: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {} = {} is out of range: allowed {}", self.name, self.value, self.allowed)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// How a parameter's range is expressed (SPEC 8.2 "Allowed ranges").
+#[derive(Debug, Clone, Copy)]
+enum Range {
+    Positive,
+    NonNegative,
+    Negative,
+    Finite,
+    /// (0, max]
+    PositiveUpTo(f64),
+    /// [lo, hi]
+    Closed(f64, f64),
+}
+
+impl Range {
+    fn admits(self, v: f64) -> bool {
+        if !v.is_finite() {
+            return false;
+        }
+        match self {
+            Range::Positive => v > 0.0,
+            Range::NonNegative => v >= 0.0,
+            Range::Negative => v < 0.0,
+            Range::Finite => true,
+            Range::PositiveUpTo(max) => v > 0.0 && v <= max,
+            Range::Closed(lo, hi) => v >= lo && v <= hi,
+        }
+    }
+
+    fn text(self) -> &'static str {
+        match self {
+            Range::Positive => "> 0 (finite)",
+            Range::NonNegative => ">= 0 (finite)",
+            Range::Negative => "< 0 (finite)",
+            Range::Finite => "any finite value",
+            Range::PositiveUpTo(_) => "(0, 1e7] kg",
+            Range::Closed(lo, _) if lo == 1e-14 => "[1e-14, 1e-3]",
+            Range::Closed(lo, _) if lo == 1e-8 => "[1e-8, 1e-2] s",
+            Range::Closed(..) => "a closed interval",
+        }
+    }
+}
+
+impl Parameters {
+    /// The real-valued parameters with their allowed range, in the order they are checked.
+    fn ranges(&self) -> [(&'static str, f64, Range); 39] {
+        use Range::*;
+        [
+            ("charge_mass", self.charge_mass, PositiveUpTo(1e7)),
+            ("blast_x", self.blast_x, Finite),
+            ("blast_y", self.blast_y, Finite),
+            ("blast_z", self.blast_z, Finite),
+            ("detonation_time", self.detonation_time, Finite),
+            ("overpressure_scale", self.overpressure_scale, Positive),
+            ("duration_coefficient", self.duration_coefficient, Positive),
+            ("constant_peak_overpressure", self.constant_peak_overpressure, NonNegative),
+            ("constant_duration", self.constant_duration, Positive),
+            ("front_speed_coefficient", self.front_speed_coefficient, NonNegative),
+            ("front_speed_exponent", self.front_speed_exponent, Negative),
+            ("sound_speed", self.sound_speed, Positive),
+            ("body_radius", self.body_radius, Positive),
+            ("motor_radius", self.motor_radius, Positive),
+            ("arm_length", self.arm_length, NonNegative),
+            ("body_mass", self.body_mass, Positive),
+            ("motor_mass", self.motor_mass, Positive),
+            ("arm_mass", self.arm_mass, Positive),
+            ("yaw_moment_coefficient", self.yaw_moment_coefficient, Finite),
+            ("max_thrust", self.max_thrust, NonNegative),
+            ("air_density", self.air_density, NonNegative),
+            ("body_drag_coefficient", self.body_drag_coefficient, NonNegative),
+            ("motor_drag_coefficient", self.motor_drag_coefficient, NonNegative),
+            ("gravity", self.gravity, NonNegative),
+            ("initial_x", self.initial_x, Finite),
+            ("initial_y", self.initial_y, Finite),
+            ("initial_z", self.initial_z, Finite),
+            ("initial_vx", self.initial_vx, Finite),
+            ("initial_vy", self.initial_vy, Finite),
+            ("initial_vz", self.initial_vz, Finite),
+            ("initial_roll", self.initial_roll, Finite),
+            ("initial_pitch", self.initial_pitch, Finite),
+            ("initial_yaw", self.initial_yaw, Finite),
+            ("initial_p", self.initial_p, Finite),
+            ("initial_q", self.initial_q, Finite),
+            ("initial_r", self.initial_r, Finite),
+            ("solver_tolerance", self.solver_tolerance, Closed(1e-14, 1e-3)),
+            ("solver_max_step", self.solver_max_step, Positive),
+            ("solver_step", self.solver_step, Closed(1e-8, 1e-2)),
+        ]
+    }
+
+    /// Check every range of SPEC 8.2. The first violation is returned.
+    /// The geometric check (no sphere may contain the charge) needs the vehicle and
+    /// is done by [`crate::model::Model::new`].
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, value, range) in self.ranges() {
+            if !range.admits(value) {
+                return Err(ParamError { name, value, allowed: range.text() });
+            }
+        }
+        Ok(())
+    }
+
+    /// Names of every real-valued parameter that `validate` checks (for tests and docs).
+    pub fn checked_names() -> Vec<&'static str> {
+        Parameters::default().ranges().iter().map(|r| r.0).collect()
+    }
+
+    /// The allowed range of a real parameter as text, e.g. "> 0 (finite)" (for docs).
+    pub fn range_text(name: &str) -> Option<&'static str> {
+        Parameters::default().ranges().iter().find(|r| r.0 == name).map(|r| r.2.text())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        Parameters::default().validate().unwrap();
+    }
+
+    #[test]
+    fn each_bad_value_is_named() {
+        let cases: &[(&str, fn(&mut Parameters), &str)] = &[
+            ("charge_mass", |p| p.charge_mass = 0.0, "(0, 1e7] kg"),
+            ("charge_mass", |p| p.charge_mass = 2e7, "(0, 1e7] kg"),
+            ("body_radius", |p| p.body_radius = -0.1, "> 0 (finite)"),
+            ("air_density", |p| p.air_density = -1.0, ">= 0 (finite)"),
+            ("front_speed_exponent", |p| p.front_speed_exponent = 0.0, "< 0 (finite)"),
+            ("initial_x", |p| p.initial_x = f64::NAN, "any finite value"),
+            ("gravity", |p| p.gravity = f64::INFINITY, ">= 0 (finite)"),
+            ("solver_tolerance", |p| p.solver_tolerance = 1e-2, "[1e-14, 1e-3]"),
+            ("solver_step", |p| p.solver_step = 1.0, "[1e-8, 1e-2] s"),
+            ("max_thrust", |p| p.max_thrust = -1.0, ">= 0 (finite)"),
+        ];
+        for (name, set, allowed) in cases {
+            let mut p = Parameters::default();
+            set(&mut p);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.name, *name);
+            assert_eq!(e.allowed, *allowed);
+            let msg = e.to_string();
+            assert!(msg.contains(name) && msg.contains(allowed), "{msg}");
+        }
+    }
+
+    #[test]
+    fn checked_names_are_unique() {
+        let names = Parameters::checked_names();
+        assert_eq!(names.len(), 39);
+        let mut sorted = names.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted.len(), names.len());
+    }
+}
