@@ -7,3 +7,5 @@ pub mod quadrature;
 pub mod sphere;
 
 pub use params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel};
+pub mod sim;
+pub use sim::{Calculated, ModelError, Outputs, Simulation};

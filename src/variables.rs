@@ -1,0 +1,1 @@
+//! The FMU variable table (being written).
