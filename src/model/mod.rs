@@ -2,10 +2,15 @@
 //! the five-sphere vehicle, its equations of motion and the integrator.
 
 pub mod blast;
+pub mod codec;
+pub mod dynamics;
+pub mod integrator;
 pub mod params;
 pub mod quadrature;
 pub mod sphere;
+pub mod tableau;
+pub mod vehicle;
 
 pub use params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel};
 pub mod sim;
-pub use sim::{Calculated, ModelError, Outputs, Simulation};
+pub use sim::{calculated, decode_parameters, encode_parameters, initial_outputs, Calculated, ModelError, Outputs, Simulation};

@@ -1,6 +1,15 @@
-//! The simulation object the FMU adapter drives (API contract; bodies being written).
+//! The simulation object the FMU adapter drives: advances from t to t + h for any
+//! h > 0 on its own step sequence (dense output between steps), tracks the running
+//! peaks, reports validity warnings once, and snapshots / serializes bit-exactly.
 
-use super::params::{ParamError, Parameters};
+use super::blast::{DeweyParams, DEWEY_MACH_SPEED, DEWEY_RANGE, SADOVSKIY_RANGE};
+use super::codec::{Reader, Writer};
+use super::dynamics::{self, Loads, Mode, Model, State, N, NE};
+use super::integrator::{Method, StepError, Stepper, System};
+use super::params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel};
+use super::sphere::Phase;
+use super::vehicle::SPHERE_NAMES;
+use nalgebra::Vector3;
 
 /// Everything an FMU output needs (SPEC 8.2), SI units, inertial or body as named there.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -71,10 +80,82 @@ impl From<ParamError> for ModelError {
     }
 }
 
+
+/// The 6-DOF vehicle as an integrable system (thrust held for the step).
+struct Flight<'a> {
+    model: &'a Model,
+    thrust: [f64; 4],
+}
+
+impl System<N> for Flight<'_> {
+    type Mode = Mode;
+    #[inline]
+    fn rhs(&self, t: f64, y: &State, mode: &Mode, dy: &mut State) {
+        self.model.rhs(t, y, &self.thrust, mode, dy);
+    }
+    fn mode_at(&self, t: f64, y: &State) -> Mode {
+        self.model.mode_at(t, y)
+    }
+    fn events(&self, t: f64, y: &State, mode: &Mode, g: &mut [f64]) {
+        let mut a = [f64::NAN; NE];
+        self.model.events(t, y, mode, &mut a);
+        g.copy_from_slice(&a[..g.len()]);
+    }
+    fn event(&self, index: usize, t: f64, y: &State, mode: &Mode) -> f64 {
+        self.model.event(index, t, y, mode)
+    }
+    fn num_events(&self) -> usize {
+        NE
+    }
+    fn switch(&self, mode: &mut Mode, index: usize, direction: i8) {
+        self.model.switch(mode, index, direction);
+    }
+    fn project(&self, y: &mut State) {
+        let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
+        if n > 0.0 && n.is_finite() {
+            for v in &mut y[6..10] {
+                *v /= n;
+            }
+        }
+    }
+}
+
+/// Validity findings (SPEC 3.6), each reported once.
+const WARN_SADOVSKIY: u8 = 1;
+const WARN_DEWEY: u8 = 2;
+const WARN_MACH: u8 = 4;
+
 /// A running simulation. `Clone` is a complete snapshot (integrator included).
 #[derive(Debug, Clone)]
 pub struct Simulation {
-    _todo: (),
+    params: Parameters,
+    model: Model,
+    stepper: Stepper<N, Mode>,
+    /// Communication time and the state there.
+    time: f64,
+    state: State,
+    last_good: f64,
+    failed: bool,
+    thrust: [f64; 4],
+    /// Thrust changed since the stepper's current step began: restart at `time`.
+    restart_pending: bool,
+    stop_time: Option<f64>,
+    peak_force: f64,
+    peak_moment: f64,
+    /// Peaks cover [start, peak_until].
+    peak_until: f64,
+    warned: u8,
+    pending_warnings: Vec<String>,
+}
+
+fn method_of(p: &Parameters, tolerance: Option<f64>) -> Method {
+    match p.solver {
+        SolverKind::Adaptive => {
+            let rtol = tolerance.unwrap_or(p.solver_tolerance);
+            Method::Adaptive { rtol, atol: rtol, max_step: p.solver_max_step }
+        }
+        SolverKind::FixedStep => Method::Fixed { step: p.solver_step },
+    }
 }
 
 impl Simulation {
@@ -82,35 +163,653 @@ impl Simulation {
     /// (from fmi2SetupExperiment when defined) overrides `solver_tolerance`; `stop_time`,
     /// when given, is never stepped past internally.
     pub fn new(params: &Parameters, start_time: f64, thrust: [f64; 4], tolerance: Option<f64>, stop_time: Option<f64>) -> Result<Simulation, ModelError> {
-        let _ = (params, start_time, thrust, tolerance, stop_time);
-        todo!()
+        params.validate()?;
+        if !start_time.is_finite() {
+            return Err(ModelError::BadStep(format!("start time {start_time} is not finite")));
+        }
+        if let Some(tol) = tolerance {
+            if !(1e-14..=1e-3).contains(&tol) {
+                return Err(ModelError::Parameter(ParamError { name: "tolerance (fmi2SetupExperiment)", value: tol, allowed: "[1e-14, 1e-3]" }));
+            }
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop > start_time) {
+                return Err(ModelError::BadStep(format!("stop time {stop} must be finite and after the start time {start_time}")));
+            }
+        }
+        check_thrust(&thrust)?;
+        let model = Model::new(params);
+        let y = dynamics::initial_state(params);
+        let (clearance, sphere) = model.clearance(&y);
+        if clearance <= 0.0 {
+            let d = clearance + model.vehicle.radii[sphere];
+            return Err(ModelError::InsideCharge { sphere: SPHERE_NAMES[sphere], distance: d, radius: model.vehicle.radii[sphere], time: start_time });
+        }
+        let clamped = model.vehicle.clamp_thrust(thrust);
+        let stepper = Stepper::new(&Flight { model: &model, thrust: clamped }, method_of(params, tolerance), start_time, y);
+        let mut sim = Simulation {
+            params: params.clone(),
+            model,
+            stepper,
+            time: start_time,
+            state: y,
+            last_good: start_time,
+            failed: false,
+            thrust,
+            restart_pending: false,
+            stop_time,
+            peak_force: 0.0,
+            peak_moment: 0.0,
+            peak_until: start_time,
+            warned: 0,
+            pending_warnings: Vec::new(),
+        };
+        // Peaks at the start instant.
+        let (f, m) = sim.blast_magnitudes(start_time, &y, &sim.stepper.mode);
+        sim.peak_force = f;
+        sim.peak_moment = m;
+        sim.check_validity_at_start();
+        Ok(sim)
     }
-    pub fn parameters(&self) -> &Parameters { todo!() }
+
+    pub fn parameters(&self) -> &Parameters {
+        &self.params
+    }
     /// Current (communication) time.
-    pub fn time(&self) -> f64 { todo!() }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
     /// Last time at which the state was good (equals `time()` unless `advance` failed).
-    pub fn last_successful_time(&self) -> f64 { todo!() }
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_good
+    }
+    /// Integrator statistics.
+    pub fn stats(&self) -> super::integrator::Stats {
+        self.stepper.stats
+    }
+
     /// Set the thrust commands (N, clamped to [0, max_thrust] inside); NaN is refused.
-    pub fn set_thrust(&mut self, thrust: [f64; 4]) -> Result<(), ModelError> { let _ = thrust; todo!() }
-    pub fn thrust(&self) -> [f64; 4] { todo!() }
+    pub fn set_thrust(&mut self, thrust: [f64; 4]) -> Result<(), ModelError> {
+        check_thrust(&thrust)?;
+        if thrust != self.thrust {
+            let clamped_old = self.model.vehicle.clamp_thrust(self.thrust);
+            let clamped_new = self.model.vehicle.clamp_thrust(thrust);
+            if clamped_old != clamped_new {
+                self.restart_pending = true;
+            }
+            self.thrust = thrust;
+        }
+        Ok(())
+    }
+    pub fn thrust(&self) -> [f64; 4] {
+        self.thrust
+    }
+
     /// Advance exactly to time() + h, h > 0. On error the outputs stay those of the
     /// last successful time and the simulation refuses further steps.
-    pub fn advance(&mut self, h: f64) -> Result<(), ModelError> { let _ = h; todo!() }
-    pub fn outputs(&self) -> Outputs { todo!() }
-    pub fn calculated(&self) -> Calculated { todo!() }
+    pub fn advance(&mut self, h: f64) -> Result<(), ModelError> {
+        if self.failed {
+            return Err(ModelError::BadStep(format!("the simulation failed at t = {} s and cannot continue; reset or restore a state", self.last_good)));
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(ModelError::BadStep(format!("communication step size {h} must be positive and finite")));
+        }
+        let target = self.time + h;
+        if target == self.time {
+            return Err(ModelError::BadStep(format!("communication step size {h} is too small to advance from t = {} s", self.time)));
+        }
+        let clamped = self.model.vehicle.clamp_thrust(self.thrust);
+        if self.restart_pending {
+            if self.stepper.t1 != self.time {
+                self.stepper.restart(&Flight { model: &self.model, thrust: clamped }, self.time, self.state);
+            } else {
+                // The step ends here: only the FSAL derivative is stale.
+                self.stepper.restart(&Flight { model: &self.model, thrust: clamped }, self.time, self.stepper.y1);
+            }
+            self.restart_pending = false;
+        }
+        let limit = match self.stop_time {
+            Some(stop) if target <= stop => stop,
+            _ => target,
+        };
+        while self.stepper.t1 < target {
+            // Peaks over the rest of the step we leave behind.
+            if self.stepper.t1 > self.peak_until {
+                self.update_peaks(self.stepper.t1);
+            }
+            let result = {
+                let sys = Flight { model: &self.model, thrust: clamped };
+                self.stepper.step(&sys, limit)
+            };
+            if let Err(e) = result {
+                self.failed = true;
+                return Err(match e {
+                    StepError::NonFinite { t } => ModelError::NonFinite { time: t },
+                    StepError::StepTooSmall { t, h } => ModelError::NonFinite { time: t.max(h * 0.0 + t) },
+                });
+            }
+            let y1 = self.stepper.y1;
+            if y1.iter().any(|v| !v.is_finite()) {
+                self.failed = true;
+                return Err(ModelError::NonFinite { time: self.stepper.t0 });
+            }
+            let (clearance, sphere) = self.model.clearance(&y1);
+            if clearance <= 0.0 {
+                self.failed = true;
+                let radius = self.model.vehicle.radii[sphere];
+                return Err(ModelError::InsideCharge { sphere: SPHERE_NAMES[sphere], distance: clearance + radius, radius, time: self.stepper.t1 });
+            }
+            self.check_validity_during_run();
+        }
+        self.update_peaks(target);
+        self.state = self.stepper.state_at(target);
+        if target != self.stepper.t1 {
+            normalize_quaternion(&mut self.state);
+        }
+        self.time = target;
+        self.last_good = target;
+        Ok(())
+    }
+
+    /// The mode that governs the loads at the current time.
+    fn mode_now(&self) -> Mode {
+        if self.time == self.stepper.t1 {
+            self.stepper.mode
+        } else {
+            self.stepper.step_mode
+        }
+    }
+
+    fn blast_magnitudes(&self, t: f64, y: &State, mode: &Mode) -> (f64, f64) {
+        let k = self.model.kinematics(y);
+        let l = self.model.loads(t, y, mode, &k, true);
+        (l.blast_force.norm(), l.blast_moment.norm())
+    }
+
+    /// Extend the running maxima over [peak_until, until] within the current step.
+    fn update_peaks(&mut self, until: f64) {
+        if self.model.blast.is_none() {
+            self.peak_until = until;
+            return;
+        }
+        let a = self.peak_until.max(self.stepper.t0);
+        let b = until.min(self.stepper.t1);
+        if b <= a {
+            self.peak_until = self.peak_until.max(until);
+            return;
+        }
+        let mode = self.stepper.step_mode;
+        if mode.phase.iter().all(|p| *p == Phase::Ahead) {
+            self.peak_until = until;
+            return;
+        }
+        let eval = |t: f64| -> (f64, f64) {
+            let y = self.stepper.state_at(t);
+            self.blast_magnitudes(t, &y, &mode)
+        };
+        const SAMPLES: usize = 8;
+        let mut ts = [0.0; SAMPLES + 1];
+        let mut fs = [(0.0, 0.0); SAMPLES + 1];
+        for i in 0..=SAMPLES {
+            ts[i] = if i == SAMPLES { b } else { a + (b - a) * i as f64 / SAMPLES as f64 };
+            fs[i] = eval(ts[i]);
+        }
+        let mut best_f = fs.iter().fold(self.peak_force, |m, v| m.max(v.0));
+        let mut best_m = fs.iter().fold(self.peak_moment, |m, v| m.max(v.1));
+        for i in 0..=SAMPLES {
+            for which in 0..2 {
+                let pick = |v: (f64, f64)| if which == 0 { v.0 } else { v.1 };
+                let lo = i.saturating_sub(1);
+                let hi = (i + 1).min(SAMPLES);
+                let (l, c, r) = (pick(fs[lo]), pick(fs[i]), pick(fs[hi]));
+                // A sample at least as large as its neighbours brackets a maximum (at an end
+                // sample the maximum may lie just inside); refine those that could matter.
+                let running = if which == 0 { best_f } else { best_m };
+                if c >= l && c >= r && c > 0.0 && c >= 0.5 * running {
+                    let v = golden_max(|t| pick(eval(t)), ts[lo], ts[hi]);
+                    if which == 0 {
+                        best_f = best_f.max(v);
+                    } else {
+                        best_m = best_m.max(v);
+                    }
+                }
+            }
+        }
+        self.peak_force = best_f;
+        self.peak_moment = best_m;
+        self.peak_until = until;
+    }
+
+    pub fn outputs(&self) -> Outputs {
+        let y = &self.state;
+        let t = self.time;
+        let mode = self.mode_now();
+        let k = self.model.kinematics(y);
+        let loads = self.model.loads(t, y, &mode, &k, false);
+        outputs_from(&self.model, t, y, &loads, self.peak_force, self.peak_moment)
+    }
+
+    pub fn calculated(&self) -> Calculated {
+        calculated(&self.params)
+    }
+
     /// Validity-range warnings (SPEC 3.6) not yet handed out; each is produced once per simulation.
-    pub fn take_warnings(&mut self) -> Vec<String> { todo!() }
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.pending_warnings)
+    }
+
+    fn warn(&mut self, flag: u8, text: String) {
+        if self.warned & flag == 0 {
+            self.warned |= flag;
+            self.pending_warnings.push(text);
+        }
+    }
+
+    fn check_scaled_distance(&mut self, s: f64, who: &str, t: f64) {
+        let (blast_model, wind_model, sound_speed) = (self.params.blast_model, self.params.wind_model, self.params.sound_speed);
+        if blast_model == BlastModel::Sadovskiy && !(SADOVSKIY_RANGE.0..=SADOVSKIY_RANGE.1).contains(&s) {
+            self.warn(WARN_SADOVSKIY, format!(
+                "validity: scaled distance S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is outside the range of Sadovskiy's fit [{}, {}]; the overpressure and duration are extrapolated",
+                SADOVSKIY_RANGE.0, SADOVSKIY_RANGE.1
+            ));
+        }
+        if wind_model != WindModel::None {
+            if !(DEWEY_RANGE.0..=DEWEY_RANGE.1).contains(&s) {
+                self.warn(WARN_DEWEY, format!(
+                    "validity: scaled distance S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is outside the range of Dewey's wind fits [{}, {}]; the wind is extrapolated",
+                    DEWEY_RANGE.0, DEWEY_RANGE.1
+                ));
+            }
+            let mach = DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed;
+            if mach >= 1.0 {
+                self.warn(WARN_MACH, format!(
+                    "validity: the peak blast wind at S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is Mach {mach:.3}; a constant drag coefficient needs subsonic wind (Mach < 1)"
+                ));
+            }
+        }
+    }
+
+    fn check_validity_at_start(&mut self) {
+        if self.model.blast.is_none() {
+            return;
+        }
+        let c = calculated(&self.params);
+        let t = self.time;
+        self.check_scaled_distance(c.scaled_distance, "initial position of G", t);
+    }
+
+    fn check_validity_during_run(&mut self) {
+        let Some(blast) = &self.model.blast else { return };
+        if self.warned == WARN_SADOVSKIY | WARN_DEWEY | WARN_MACH {
+            return;
+        }
+        let k = self.model.kinematics(&self.stepper.y1);
+        let mode = self.stepper.mode;
+        let w13 = blast.w13;
+        let charge = blast.charge;
+        let t = self.stepper.t1;
+        for i in 0..5 {
+            if mode.phase[i] != Phase::Ahead {
+                let s = (k.pos[i] - charge).norm() / w13;
+                self.check_scaled_distance(s, SPHERE_NAMES[i], t);
+            }
+        }
+    }
+
     /// Little-endian byte form of the complete state, with magic, format version and `tag` (the GUID).
-    pub fn serialize(&self, tag: &str) -> Vec<u8> { let _ = tag; todo!() }
+    pub fn serialize(&self, tag: &str) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.0.extend_from_slice(STATE_MAGIC);
+        w.u32(STATE_VERSION);
+        w.bytes(tag.as_bytes());
+        let mut pbytes = Vec::new();
+        encode_parameters(&self.params, &mut pbytes);
+        w.bytes(&pbytes);
+        self.stepper.encode(&mut w, encode_mode);
+        w.f64(self.time);
+        w.f64s(&self.state);
+        w.f64(self.last_good);
+        w.bool(self.failed);
+        w.f64s(&self.thrust);
+        w.bool(self.restart_pending);
+        w.bool(self.stop_time.is_some());
+        w.f64(self.stop_time.unwrap_or(0.0));
+        w.f64(self.peak_force);
+        w.f64(self.peak_moment);
+        w.f64(self.peak_until);
+        w.u8(self.warned);
+        w.u32(self.pending_warnings.len() as u32);
+        for s in &self.pending_warnings {
+            w.bytes(s.as_bytes());
+        }
+        w.0
+    }
+
     /// Read `serialize`'s output back; refuses another tag, version or truncated / garbage bytes.
-    pub fn deserialize(bytes: &[u8], tag: &str) -> Result<Simulation, ModelError> { let _ = (bytes, tag); todo!() }
+    pub fn deserialize(bytes: &[u8], tag: &str) -> Result<Simulation, ModelError> {
+        let bad = ModelError::BadState;
+        if bytes.len() < STATE_MAGIC.len() || &bytes[..STATE_MAGIC.len()] != STATE_MAGIC {
+            return Err(bad("not a QuadBlast simulation state (wrong magic)".into()));
+        }
+        let mut r = Reader::new(&bytes[STATE_MAGIC.len()..]);
+        let version = r.u32().map_err(bad)?;
+        if version != STATE_VERSION {
+            return Err(bad(format!("format version {version}, this build reads version {STATE_VERSION}")));
+        }
+        let got_tag = r.bytes().map_err(bad)?;
+        if got_tag != tag.as_bytes() {
+            return Err(bad(format!("state of another model build (GUID {}), expected {tag}", String::from_utf8_lossy(got_tag))));
+        }
+        let pbytes = r.bytes().map_err(bad)?;
+        let (params, used) = decode_parameters(pbytes)?;
+        if used != pbytes.len() {
+            return Err(bad("parameter block has trailing bytes".into()));
+        }
+        params.validate()?;
+        let stepper = Stepper::decode(&mut r, decode_mode).map_err(bad)?;
+        let time = r.f64().map_err(bad)?;
+        let state = r.f64_array::<N>().map_err(bad)?;
+        let last_good = r.f64().map_err(bad)?;
+        let failed = r.bool().map_err(bad)?;
+        let thrust = r.f64_array::<4>().map_err(bad)?;
+        let restart_pending = r.bool().map_err(bad)?;
+        let has_stop = r.bool().map_err(bad)?;
+        let stop = r.f64().map_err(bad)?;
+        let peak_force = r.f64().map_err(bad)?;
+        let peak_moment = r.f64().map_err(bad)?;
+        let peak_until = r.f64().map_err(bad)?;
+        let warned = r.u8().map_err(bad)?;
+        let n = r.u32().map_err(bad)? as usize;
+        if n > 8 {
+            return Err(bad(format!("{n} pending warnings is more than the model produces")));
+        }
+        let mut pending_warnings = Vec::with_capacity(n);
+        for _ in 0..n {
+            let b = r.bytes().map_err(bad)?;
+            pending_warnings.push(String::from_utf8(b.to_vec()).map_err(|_| bad("warning text is not UTF-8".into()))?);
+        }
+        if r.remaining() != 0 {
+            return Err(bad(format!("{} trailing bytes", r.remaining())));
+        }
+        if !(time.is_finite() && stepper.t0 <= time && time <= stepper.t1 || time == stepper.t1) {
+            return Err(bad(format!("time {time} lies outside the integrator's step [{}, {}]", stepper.t0, stepper.t1)));
+        }
+        if thrust.iter().any(|v| !v.is_finite()) || state.iter().any(|v| !v.is_finite()) {
+            return Err(bad("non-finite state or thrust".into()));
+        }
+        Ok(Simulation {
+            model: Model::new(&params),
+            params,
+            stepper,
+            time,
+            state,
+            last_good,
+            failed,
+            thrust,
+            restart_pending,
+            stop_time: if has_stop { Some(stop) } else { None },
+            peak_force,
+            peak_moment,
+            peak_until,
+            warned,
+            pending_warnings,
+        })
+    }
+}
+
+const STATE_MAGIC: &[u8; 8] = b"QBLSTATE";
+const STATE_VERSION: u32 = 1;
+
+fn encode_mode(m: &Mode, w: &mut Writer) {
+    for p in m.phase {
+        w.u8(p as u8);
+    }
+    for b in m.wind {
+        w.bool(b);
+    }
+}
+
+fn decode_mode(r: &mut Reader) -> Result<Mode, String> {
+    let mut m = Mode::default();
+    for p in m.phase.iter_mut() {
+        let v = r.u8()?;
+        *p = Phase::from_u8(v).ok_or_else(|| format!("invalid sphere phase {v}"))?;
+    }
+    for b in m.wind.iter_mut() {
+        *b = r.bool()?;
+    }
+    Ok(m)
+}
+
+fn check_thrust(t: &[f64; 4]) -> Result<(), ModelError> {
+    for (i, v) in t.iter().enumerate() {
+        if !v.is_finite() {
+            return Err(ModelError::Parameter(ParamError { name: ["thrust_1", "thrust_2", "thrust_3", "thrust_4"][i], value: *v, allowed: "a finite value (clamped to [0, max_thrust])" }));
+        }
+    }
+    Ok(())
+}
+
+fn normalize_quaternion(y: &mut State) {
+    let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
+    if n > 0.0 && n.is_finite() {
+        for v in &mut y[6..10] {
+            *v /= n;
+        }
+    }
+}
+
+/// Maximum of a unimodal function on [a, b] by golden section (to ~1e-12 relative in t).
+fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (a, b);
+    let mut x1 = b - g * (b - a);
+    let mut x2 = a + g * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    let mut best = f1.max(f2);
+    let width = b - a;
+    for _ in 0..60 {
+        if b - a <= 1e-8 * width {
+            break;
+        }
+        if f1 > f2 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = f(x1);
+            best = best.max(f1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = f(x2);
+            best = best.max(f2);
+        }
+    }
+    best
+}
+
+fn outputs_from(model: &Model, t: f64, y: &State, loads: &Loads, peak_force: f64, peak_moment: f64) -> Outputs {
+    let q = [y[6], y[7], y[8], y[9]];
+    let (roll, pitch, yaw) = dynamics::euler_from_quaternion(q);
+    let (mut overpressure, mut wind) = (0.0, Vector3::zeros());
+    if let Some(blast) = &model.blast {
+        let rel = Vector3::new(y[0], y[1], y[2]) - blast.charge;
+        let d = rel.norm();
+        if d > 0.0 {
+            overpressure = blast.overpressure(d, t);
+            let ta = blast.arrival.at(d);
+            if t >= ta {
+                wind = blast.wind_speed(d, ta, t) * (rel / d);
+            }
+        }
+    }
+    let v3 = |v: Vector3<f64>| [v.x, v.y, v.z];
+    Outputs {
+        x: y[0],
+        y: y[1],
+        z: y[2],
+        vx: y[3],
+        vy: y[4],
+        vz: y[5],
+        roll,
+        pitch,
+        yaw,
+        p: y[10],
+        q: y[11],
+        r: y[12],
+        qw: q[0],
+        qx: q[1],
+        qy: q[2],
+        qz: q[3],
+        blast_force: v3(loads.blast_force),
+        blast_moment: v3(loads.blast_moment),
+        drag_force: v3(loads.drag_force),
+        drag_moment: v3(loads.drag_moment),
+        blast_impulse: [y[13], y[14], y[15]],
+        peak_blast_force: peak_force,
+        peak_blast_moment: peak_moment,
+        overpressure,
+        wind: v3(wind),
+    }
 }
 
 /// The outputs before initialization (from the start values, no validation; NaN-safe).
-pub fn initial_outputs(params: &Parameters) -> Outputs { let _ = params; todo!() }
+pub fn initial_outputs(params: &Parameters) -> Outputs {
+    let model = Model::new(params);
+    let y = dynamics::initial_state(params);
+    let t = 0.0;
+    let mode = model.mode_at(t, &y);
+    let k = model.kinematics(&y);
+    let loads = model.loads(t, &y, &mode, &k, false);
+    let (f, m) = (loads.blast_force.norm(), loads.blast_moment.norm());
+    outputs_from(&model, t, &y, &loads, f, m)
+}
+
 /// The calculated parameters of a parameter set (no validation).
-pub fn calculated(params: &Parameters) -> Calculated { let _ = params; todo!() }
+pub fn calculated(params: &Parameters) -> Calculated {
+    let v = super::vehicle::Vehicle::new(params);
+    let rel = Vector3::new(params.initial_x - params.blast_x, params.initial_y - params.blast_y, params.initial_z - params.blast_z);
+    let standoff = rel.norm();
+    let front = super::blast::FrontSpeed { a: params.front_speed_coefficient, b: params.front_speed_exponent, c_inf: params.sound_speed };
+    let arrival = super::blast::ArrivalTime::new(front, params.detonation_time);
+    Calculated {
+        mass: v.mass,
+        inertia_xx: v.inertia.x,
+        inertia_yy: v.inertia.y,
+        inertia_zz: v.inertia.z,
+        standoff,
+        scaled_distance: standoff / params.charge_mass.cbrt(),
+        arrival_time: if standoff.is_finite() && params.sound_speed > 0.0 { arrival.at(standoff) } else { f64::NAN },
+    }
+}
+
+const PARAMS_VERSION: u8 = 1;
+
 /// Little-endian encoding of a parameter set (for FMU states taken before initialization).
-pub fn encode_parameters(params: &Parameters, out: &mut Vec<u8>) { let _ = (params, out); todo!() }
+pub fn encode_parameters(p: &Parameters, out: &mut Vec<u8>) {
+    let mut w = Writer::default();
+    w.u8(PARAMS_VERSION);
+    w.bool(p.blast_enabled);
+    w.u8(p.blast_model as u8);
+    w.u8(p.wave_geometry as u8);
+    w.u8(p.wind_model as u8);
+    w.u8(p.solver as u8);
+    for v in real_fields(p) {
+        w.f64(v);
+    }
+    out.extend_from_slice(&w.0);
+}
+
+fn real_fields(p: &Parameters) -> [f64; 39] {
+    [
+        p.charge_mass, p.blast_x, p.blast_y, p.blast_z, p.detonation_time, p.overpressure_scale, p.duration_coefficient, p.constant_peak_overpressure,
+        p.constant_duration, p.front_speed_coefficient, p.front_speed_exponent, p.sound_speed, p.body_radius, p.motor_radius, p.arm_length, p.body_mass,
+        p.motor_mass, p.arm_mass, p.yaw_moment_coefficient, p.max_thrust, p.air_density, p.body_drag_coefficient, p.motor_drag_coefficient, p.gravity,
+        p.initial_x, p.initial_y, p.initial_z, p.initial_vx, p.initial_vy, p.initial_vz, p.initial_roll, p.initial_pitch, p.initial_yaw, p.initial_p,
+        p.initial_q, p.initial_r, p.solver_tolerance, p.solver_max_step, p.solver_step,
+    ]
+}
+
 /// Decode `encode_parameters`' output from the front of `bytes`; returns the bytes used.
-pub fn decode_parameters(bytes: &[u8]) -> Result<(Parameters, usize), ModelError> { let _ = bytes; todo!() }
+pub fn decode_parameters(bytes: &[u8]) -> Result<(Parameters, usize), ModelError> {
+    let bad = ModelError::BadState;
+    let mut r = Reader::new(bytes);
+    let version = r.u8().map_err(bad)?;
+    if version != PARAMS_VERSION {
+        return Err(bad(format!("parameter block version {version}, expected {PARAMS_VERSION}")));
+    }
+    let blast_enabled = r.bool().map_err(bad)?;
+    let blast_model = match r.u8().map_err(bad)? {
+        0 => BlastModel::Sadovskiy,
+        1 => BlastModel::Constant,
+        v => return Err(bad(format!("invalid blast_model {v}"))),
+    };
+    let wave_geometry = match r.u8().map_err(bad)? {
+        0 => WaveGeometry::Planar,
+        1 => WaveGeometry::Spherical,
+        v => return Err(bad(format!("invalid wave_geometry {v}"))),
+    };
+    let wind_model = match r.u8().map_err(bad)? {
+        0 => WindModel::None,
+        1 => WindModel::Dewey,
+        2 => WindModel::DeweyDecayed,
+        v => return Err(bad(format!("invalid wind_model {v}"))),
+    };
+    let solver = match r.u8().map_err(bad)? {
+        0 => SolverKind::Adaptive,
+        1 => SolverKind::FixedStep,
+        v => return Err(bad(format!("invalid solver {v}"))),
+    };
+    let v = r.f64_array::<39>().map_err(bad)?;
+    let p = Parameters {
+        blast_enabled,
+        charge_mass: v[0],
+        blast_x: v[1],
+        blast_y: v[2],
+        blast_z: v[3],
+        detonation_time: v[4],
+        blast_model,
+        overpressure_scale: v[5],
+        duration_coefficient: v[6],
+        constant_peak_overpressure: v[7],
+        constant_duration: v[8],
+        front_speed_coefficient: v[9],
+        front_speed_exponent: v[10],
+        sound_speed: v[11],
+        wave_geometry,
+        wind_model,
+        body_radius: v[12],
+        motor_radius: v[13],
+        arm_length: v[14],
+        body_mass: v[15],
+        motor_mass: v[16],
+        arm_mass: v[17],
+        yaw_moment_coefficient: v[18],
+        max_thrust: v[19],
+        air_density: v[20],
+        body_drag_coefficient: v[21],
+        motor_drag_coefficient: v[22],
+        gravity: v[23],
+        initial_x: v[24],
+        initial_y: v[25],
+        initial_z: v[26],
+        initial_vx: v[27],
+        initial_vy: v[28],
+        initial_vz: v[29],
+        initial_roll: v[30],
+        initial_pitch: v[31],
+        initial_yaw: v[32],
+        initial_p: v[33],
+        initial_q: v[34],
+        initial_r: v[35],
+        solver,
+        solver_tolerance: v[36],
+        solver_max_step: v[37],
+        solver_step: v[38],
+    };
+    debug_assert_eq!(real_fields(&p), v);
+    Ok((p, r.position()))
+}

@@ -1,0 +1,421 @@
+//! Equations of motion (SPEC section 5): loads on every sphere at its current
+//! inertial position, thrust, gravity; rigid-body translation and rotation with a
+//! quaternion; the blast impulse as a state. Also the event functions that mark
+//! where the right-hand side is not smooth (SPEC section 6).
+
+use super::blast::{ArrivalTime, DeweyParams, FrontSpeed, PeakLaw};
+use super::params::{Parameters, WaveGeometry, WindModel};
+use super::quadrature::Rule;
+use super::sphere::{self, CentreBlast, Phase};
+use super::vehicle::Vehicle;
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+
+/// State layout: x(3) v(3) q(4: w x y z) Omega(3) impulse(3).
+pub const N: usize = 16;
+pub type State = [f64; N];
+/// Event functions per sphere: front enters, wind starts, front leaves, along-ray relative air speed.
+pub const EVENTS_PER_SPHERE: usize = 4;
+pub const NE: usize = 5 * EVENTS_PER_SPHERE;
+
+/// The blast environment, fixed for a run.
+#[derive(Debug, Clone)]
+pub struct Blast {
+    pub charge: Vector3<f64>,
+    pub law: PeakLaw,
+    pub arrival: ArrivalTime,
+    pub geometry: WaveGeometry,
+    pub wind_model: WindModel,
+    /// W^(1/3)
+    pub w13: f64,
+    /// c_inf of the scaled time T (sound_speed).
+    pub sound_speed: f64,
+    pub rule: Rule,
+}
+
+impl Blast {
+    pub fn new(p: &Parameters) -> Blast {
+        let front = FrontSpeed { a: p.front_speed_coefficient, b: p.front_speed_exponent, c_inf: p.sound_speed };
+        Blast {
+            charge: Vector3::new(p.blast_x, p.blast_y, p.blast_z),
+            law: PeakLaw::new(p),
+            arrival: ArrivalTime::new(front, p.detonation_time),
+            geometry: p.wave_geometry,
+            wind_model: p.wind_model,
+            w13: p.charge_mass.cbrt(),
+            sound_speed: p.sound_speed,
+            rule: Rule::new(12),
+        }
+    }
+
+    /// Blast quantities at a sphere centre distance d.
+    #[inline]
+    pub fn centre(&self, d: f64) -> CentreBlast {
+        let (ps, tau) = self.law.at(d);
+        CentreBlast { ps, tau, c: self.arrival.front.speed(d), ta: self.arrival.at(d) }
+    }
+
+    /// Wind speed along the ray at distance d, time t, given that it has started.
+    #[inline]
+    pub fn wind_speed(&self, d: f64, ta: f64, t: f64) -> f64 {
+        if self.wind_model == WindModel::None {
+            return 0.0;
+        }
+        let s = d / self.w13;
+        let t_scaled = self.sound_speed * (t - ta) / self.w13;
+        DeweyParams::at(s).speed(self.wind_model, t_scaled)
+    }
+
+    /// Free-field overpressure at distance d (cut Friedlander).
+    pub fn overpressure(&self, d: f64, t: f64) -> f64 {
+        let (ps, tau) = self.law.at(d);
+        ps * super::blast::friedlander((t - self.arrival.at(d)) / tau)
+    }
+
+    /// Arrival times bounding the loaded interval of a sphere: front enters, front leaves.
+    #[inline]
+    fn front_window(&self, d: f64, radius: f64, b: &CentreBlast) -> (f64, f64) {
+        match self.geometry {
+            WaveGeometry::Planar => (b.ta - radius / b.c, b.ta + radius / b.c),
+            WaveGeometry::Spherical => (self.arrival.at(d - radius), self.arrival.at(d + radius)),
+        }
+    }
+}
+
+/// Per-sphere modes, frozen within an integration step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mode {
+    pub phase: [Phase; 5],
+    pub wind: [bool; 5],
+}
+
+impl Default for Mode {
+    fn default() -> Self {
+        Mode { phase: [Phase::Ahead; 5], wind: [false; 5] }
+    }
+}
+
+/// The loads at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Loads {
+    /// Sum of the diffractive forces, inertial.
+    pub blast_force: Vector3<f64>,
+    /// Moment of the diffractive forces about G, body axes.
+    pub blast_moment: Vector3<f64>,
+    pub drag_force: Vector3<f64>,
+    pub drag_moment: Vector3<f64>,
+}
+
+/// Everything fixed during a run.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub vehicle: Vehicle,
+    pub blast: Option<Blast>,
+    pub air_density: f64,
+    pub gravity: f64,
+    /// Drag factor per sphere: 1/2 rho C_D pi R^2.
+    drag: [f64; 5],
+}
+
+/// Positions and velocities of the sphere centres, and the attitude.
+#[derive(Debug, Clone, Copy)]
+pub struct Kinematics {
+    pub rot: Matrix3<f64>,
+    pub pos: [Vector3<f64>; 5],
+    pub vel: [Vector3<f64>; 5],
+}
+
+#[inline]
+pub fn quaternion(y: &State) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]))
+}
+
+impl Model {
+    pub fn new(p: &Parameters) -> Model {
+        let vehicle = Vehicle::new(p);
+        let mut drag = [0.0; 5];
+        for (i, d) in drag.iter_mut().enumerate() {
+            *d = sphere::drag_factor(p.air_density, vehicle.drag_coefficients[i], vehicle.radii[i]);
+        }
+        Model {
+            vehicle,
+            blast: if p.blast_enabled { Some(Blast::new(p)) } else { None },
+            air_density: p.air_density,
+            gravity: p.gravity,
+            drag,
+        }
+    }
+
+    #[inline]
+    pub fn kinematics(&self, y: &State) -> Kinematics {
+        let rot = *quaternion(y).to_rotation_matrix().matrix();
+        let x = Vector3::new(y[0], y[1], y[2]);
+        let v = Vector3::new(y[3], y[4], y[5]);
+        let w = Vector3::new(y[10], y[11], y[12]);
+        let mut pos = [x; 5];
+        let mut vel = [v; 5];
+        for i in 1..5 {
+            let r = self.vehicle.offsets[i];
+            pos[i] = x + rot * r;
+            vel[i] = v + rot * w.cross(&r);
+        }
+        Kinematics { rot, pos, vel }
+    }
+
+    /// The phases and wind flags that hold at (t, y), from the event functions.
+    pub fn mode_at(&self, t: f64, y: &State) -> Mode {
+        let mut mode = Mode::default();
+        let Some(blast) = &self.blast else { return mode };
+        let k = self.kinematics(y);
+        for i in 0..5 {
+            let d = (k.pos[i] - blast.charge).norm();
+            let b = blast.centre(d);
+            let (t_in, t_out) = blast.front_window(d, self.vehicle.radii[i], &b);
+            mode.phase[i] = sphere::spherical_phase(t, t_in, t_out);
+            mode.wind[i] = blast.wind_model != WindModel::None && t >= b.ta;
+        }
+        mode
+    }
+
+    /// Loads at (t, y) in `mode`. `blast_only` skips drag (for the peak search).
+    #[inline]
+    pub fn loads(&self, t: f64, y: &State, mode: &Mode, k: &Kinematics, blast_only: bool) -> Loads {
+        let mut out = Loads::default();
+        let mut f_sphere = [Vector3::zeros(); 5];
+        let mut d_sphere = [Vector3::zeros(); 5];
+        let mut wind = [Vector3::zeros(); 5];
+        if let Some(blast) = &self.blast {
+            for i in 0..5 {
+                let rel = k.pos[i] - blast.charge;
+                let d = rel.norm();
+                let e = rel / d;
+                let radius = self.vehicle.radii[i];
+                let need_centre = mode.phase[i] != Phase::Ahead || mode.wind[i];
+                if !need_centre {
+                    continue;
+                }
+                let b = blast.centre(d);
+                let f = match blast.geometry {
+                    WaveGeometry::Planar => sphere::planar_force(radius, &b, t, mode.phase[i]),
+                    WaveGeometry::Spherical => sphere::spherical_force(d, radius, t, mode.phase[i], &blast.law, &blast.arrival, &blast.rule),
+                };
+                f_sphere[i] = f * e;
+                if mode.wind[i] && !blast_only {
+                    wind[i] = blast.wind_speed(d, b.ta, t) * e;
+                }
+            }
+        }
+        if !blast_only {
+            for i in 0..5 {
+                let v_rel = k.vel[i] - wind[i];
+                d_sphere[i] = -self.drag[i] * v_rel.norm() * v_rel;
+            }
+        }
+        let rt = k.rot.transpose();
+        for i in 0..5 {
+            out.blast_force += f_sphere[i];
+            out.drag_force += d_sphere[i];
+            if i > 0 {
+                let r = self.vehicle.offsets[i];
+                out.blast_moment += r.cross(&(rt * f_sphere[i]));
+                out.drag_moment += r.cross(&(rt * d_sphere[i]));
+            }
+        }
+        let _ = y;
+        out
+    }
+
+    /// Right-hand side. Returns the loads it used.
+    #[inline]
+    pub fn rhs(&self, t: f64, y: &State, thrust: &[f64; 4], mode: &Mode, dy: &mut State) -> Loads {
+        let k = self.kinematics(y);
+        let loads = self.loads(t, y, mode, &k, false);
+        let (thrust_f, thrust_m) = self.vehicle.thrust_load(thrust);
+        let m = self.vehicle.mass;
+        let mut f = loads.blast_force + loads.drag_force + k.rot * thrust_f;
+        f.z += m * self.gravity;
+        let w = Vector3::new(y[10], y[11], y[12]);
+        let inertia = self.vehicle.inertia;
+        let moment = loads.blast_moment + loads.drag_moment + thrust_m;
+        let iw = inertia.component_mul(&w);
+        let wdot = (moment - w.cross(&iw)).component_div(&inertia);
+        // q' = 1/2 q (0, w)
+        let (qw, qx, qy, qz) = (y[6], y[7], y[8], y[9]);
+        dy[0] = y[3];
+        dy[1] = y[4];
+        dy[2] = y[5];
+        dy[3] = f.x / m;
+        dy[4] = f.y / m;
+        dy[5] = f.z / m;
+        dy[6] = 0.5 * (-qx * w.x - qy * w.y - qz * w.z);
+        dy[7] = 0.5 * (qw * w.x + qy * w.z - qz * w.y);
+        dy[8] = 0.5 * (qw * w.y + qz * w.x - qx * w.z);
+        dy[9] = 0.5 * (qw * w.z + qx * w.y - qy * w.x);
+        dy[10] = wdot.x;
+        dy[11] = wdot.y;
+        dy[12] = wdot.z;
+        dy[13] = loads.blast_force.x;
+        dy[14] = loads.blast_force.y;
+        dy[15] = loads.blast_force.z;
+        loads
+    }
+
+    /// Event functions, four per sphere (NaN where inactive):
+    /// [4i] t - t_enter, [4i+1] t - t_a(d), [4i+2] t - t_leave, [4i+3] (v - w) . e while the wind blows.
+    pub fn events(&self, t: f64, y: &State, mode: &Mode, g: &mut [f64; NE]) {
+        g.fill(f64::NAN);
+        let Some(blast) = &self.blast else { return };
+        let k = self.kinematics(y);
+        for i in 0..5 {
+            let rel = k.pos[i] - blast.charge;
+            let d = rel.norm();
+            let b = blast.centre(d);
+            let (t_in, t_out) = blast.front_window(d, self.vehicle.radii[i], &b);
+            g[4 * i] = t - t_in;
+            g[4 * i + 2] = t - t_out;
+            if blast.wind_model != WindModel::None {
+                g[4 * i + 1] = t - b.ta;
+                if mode.wind[i] && self.drag[i] > 0.0 {
+                    let e = rel / d;
+                    let w = blast.wind_speed(d, b.ta, t);
+                    g[4 * i + 3] = k.vel[i].dot(&e) - w;
+                }
+            }
+        }
+    }
+
+    /// One event function (for the root finder): computes only sphere `index / 4`.
+    pub fn event(&self, index: usize, t: f64, y: &State, mode: &Mode) -> f64 {
+        let Some(blast) = &self.blast else { return f64::NAN };
+        let i = index / EVENTS_PER_SPHERE;
+        let x = Vector3::new(y[0], y[1], y[2]);
+        let (pos, vel) = if i == 0 {
+            (x, Vector3::new(y[3], y[4], y[5]))
+        } else {
+            let rot = *quaternion(y).to_rotation_matrix().matrix();
+            let r = self.vehicle.offsets[i];
+            let w = Vector3::new(y[10], y[11], y[12]);
+            (x + rot * r, Vector3::new(y[3], y[4], y[5]) + rot * w.cross(&r))
+        };
+        let rel = pos - blast.charge;
+        let d = rel.norm();
+        let radius = self.vehicle.radii[i];
+        match index % EVENTS_PER_SPHERE {
+            0 | 2 => {
+                let b = blast.centre(d);
+                let (t_in, t_out) = blast.front_window(d, radius, &b);
+                t - if index % EVENTS_PER_SPHERE == 0 { t_in } else { t_out }
+            }
+            1 => if blast.wind_model != WindModel::None { t - blast.arrival.at(d) } else { f64::NAN },
+            _ => {
+                if blast.wind_model != WindModel::None && mode.wind[i] && self.drag[i] > 0.0 {
+                    let ta = blast.arrival.at(d);
+                    vel.dot(&(rel / d)) - blast.wind_speed(d, ta, t)
+                } else {
+                    f64::NAN
+                }
+            }
+        }
+    }
+
+    /// Apply fired events (direction +1: the function went from negative to positive).
+    pub fn switch(&self, mode: &mut Mode, index: usize, direction: i8) {
+        let i = index / EVENTS_PER_SPHERE;
+        let up = direction > 0;
+        match index % EVENTS_PER_SPHERE {
+            0 => mode.phase[i] = if up { Phase::Inside } else { Phase::Ahead },
+            1 => mode.wind[i] = up,
+            2 => mode.phase[i] = if up { Phase::Passed } else { Phase::Inside },
+            _ => {}
+        }
+    }
+
+    /// Smallest distance of a sphere surface to the charge, negative when a sphere contains it:
+    /// (d - R, sphere index).
+    pub fn clearance(&self, y: &State) -> (f64, usize) {
+        let Some(blast) = &self.blast else { return (f64::INFINITY, 0) };
+        let k = self.kinematics(y);
+        let mut best = (f64::INFINITY, 0);
+        for i in 0..5 {
+            let c = (k.pos[i] - blast.charge).norm() - self.vehicle.radii[i];
+            if c < best.0 {
+                best = (c, i);
+            }
+        }
+        best
+    }
+}
+
+/// Initial quaternion from 3-2-1 Euler angles, qw >= 0 (SPEC 1).
+pub fn quaternion_from_euler(roll: f64, pitch: f64, yaw: f64) -> [f64; 4] {
+    let (sr, cr) = (0.5 * roll).sin_cos();
+    let (sp, cp) = (0.5 * pitch).sin_cos();
+    let (sy, cy) = (0.5 * yaw).sin_cos();
+    let mut q = [
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    ];
+    if q[0] < 0.0 {
+        q = q.map(|c| -c);
+    }
+    q
+}
+
+/// Euler angles (roll, pitch, yaw) of a unit quaternion (SPEC 1).
+pub fn euler_from_quaternion(q: [f64; 4]) -> (f64, f64, f64) {
+    let [w, x, y, z] = q;
+    let roll = (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y));
+    let pitch = (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin();
+    let yaw = (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z));
+    (roll, pitch, yaw)
+}
+
+/// The initial state of a parameter set.
+pub fn initial_state(p: &Parameters) -> State {
+    let q = quaternion_from_euler(p.initial_roll, p.initial_pitch, p.initial_yaw);
+    [
+        p.initial_x, p.initial_y, p.initial_z, p.initial_vx, p.initial_vy, p.initial_vz, q[0], q[1], q[2], q[3], p.initial_p, p.initial_q,
+        p.initial_r, 0.0, 0.0, 0.0,
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn euler_round_trip() {
+        for (r, p, y) in [(0.1, -0.2, 0.3), (-2.0, 1.2, -3.0), (0.0, 0.0, 0.0)] {
+            let q = quaternion_from_euler(r, p, y);
+            assert!(q[0] >= 0.0);
+            let (r2, p2, y2) = euler_from_quaternion(q);
+            assert!((r - r2).abs() < 1e-14 && (p - p2).abs() < 1e-14 && (y - y2).abs() < 1e-14);
+        }
+        // Matches nalgebra's z-y-x composition: q = q_z(yaw) q_y(pitch) q_x(roll).
+        let q = quaternion_from_euler(0.1, -0.2, 0.3);
+        let n = UnitQuaternion::from_euler_angles(0.1, -0.2, 0.3);
+        let s = if n.w < 0.0 { -1.0 } else { 1.0 };
+        assert!((q[0] - s * n.w).abs() < 1e-15 && (q[1] - s * n.i).abs() < 1e-15);
+    }
+
+    #[test]
+    fn hover_is_equilibrium() {
+        let p = Parameters { blast_enabled: false, ..Parameters::default() };
+        let m = Model::new(&p);
+        let y = initial_state(&p);
+        let mut dy = [0.0; N];
+        m.rhs(0.0, &y, &[4.905; 4], &Mode::default(), &mut dy);
+        assert!(dy.iter().all(|v| v.abs() < 1e-14), "{dy:?}");
+    }
+
+    #[test]
+    fn motor_velocity_from_rotation() {
+        let p = Parameters { blast_enabled: false, initial_r: 2.0, ..Parameters::default() };
+        let m = Model::new(&p);
+        let k = m.kinematics(&initial_state(&p));
+        // yaw rate 2 rad/s: motor 1 at (a, a, 0) moves with w x r = (-2a, 2a, 0).
+        let a = 0.2 * std::f64::consts::FRAC_1_SQRT_2;
+        assert!((k.vel[1] - Vector3::new(-2.0 * a, 2.0 * a, 0.0)).norm() < 1e-15);
+    }
+}

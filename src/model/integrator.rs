@@ -1,0 +1,539 @@
+//! DOP853 with error control, a 7th-order dense output and event location
+//! (SPEC section 6).
+//!
+//! The system's right-hand side is evaluated in a *mode* frozen for the whole step
+//! (e.g. which spheres the front has reached), so it is smooth within every step.
+//! Event functions g_i(t, y) mark where the mode changes or the right-hand side has
+//! a kink; a sign change over an accepted step is located on the dense output
+//! (Illinois method), the step is cut there and the mode switched. The solution on
+//! the cut step is the dense output up to the event.
+//!
+//! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
+//! bit-identical.
+
+use super::tableau::{A, BHH, C, D, E5, STAGES, STAGES_EXT};
+
+/// Maximum number of event functions.
+pub const MAX_EVENTS: usize = 32;
+
+pub trait System<const N: usize> {
+    type Mode: Copy + std::fmt::Debug;
+    /// Right-hand side in `mode`.
+    fn rhs(&self, t: f64, y: &[f64; N], mode: &Self::Mode, dy: &mut [f64; N]);
+    /// Mode that holds at (t, y), for the start and for fixed-step integration.
+    fn mode_at(&self, t: f64, y: &[f64; N]) -> Self::Mode;
+    /// Event function values (NaN where inactive); at most MAX_EVENTS.
+    fn events(&self, t: f64, y: &[f64; N], mode: &Self::Mode, g: &mut [f64]);
+    fn num_events(&self) -> usize;
+    /// One event function (the root finder calls this many times).
+    fn event(&self, index: usize, t: f64, y: &[f64; N], mode: &Self::Mode) -> f64 {
+        let mut g = [f64::NAN; MAX_EVENTS];
+        self.events(t, y, mode, &mut g[..self.num_events()]);
+        g[index]
+    }
+    /// Event `index` fired in `direction` (+1: g went from negative to positive).
+    fn switch(&self, mode: &mut Self::Mode, index: usize, direction: i8);
+    /// Projection after every accepted step (e.g. renormalise a quaternion).
+    fn project(&self, _y: &mut [f64; N]) {}
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    Adaptive { rtol: f64, atol: f64, max_step: f64 },
+    Fixed { step: f64 },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    NonFinite { t: f64 },
+    StepTooSmall { t: f64, h: f64 },
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Stats {
+    pub rhs_evaluations: u64,
+    pub accepted: u64,
+    pub rejected: u64,
+    pub events: u64,
+}
+
+/// The last accepted step [t0, t1] with its dense output, and the integrator state.
+#[derive(Debug, Clone)]
+pub struct Stepper<const N: usize, M> {
+    pub method: Method,
+    pub t0: f64,
+    pub y0: [f64; N],
+    pub t1: f64,
+    pub y1: [f64; N],
+    /// Mode during [t0, t1].
+    pub step_mode: M,
+    /// Mode from t1 on.
+    pub mode: M,
+    /// Length of the trial step the dense output was built on (>= t1 - t0).
+    h_dense: f64,
+    /// Dense-output coefficients F1..F7; valid when `dense_ready`.
+    cont: [[f64; N]; 7],
+    dense_ready: bool,
+    /// f(t1, y1) in `mode`, when known (first same as last).
+    f1: [f64; N],
+    f1_ready: bool,
+    /// Next trial step.
+    h: f64,
+    /// Event values at t1 and which events fired at t1.
+    g1: [f64; MAX_EVENTS],
+    fired_at_t1: u32,
+    fired_sign: u32,
+    pub stats: Stats,
+}
+
+#[inline]
+fn sign_pos(v: f64) -> bool {
+    v >= 0.0
+}
+
+impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
+    pub fn new<S: System<N, Mode = M>>(sys: &S, method: Method, t: f64, y: [f64; N]) -> Self {
+        let mode = sys.mode_at(t, &y);
+        let h = match method {
+            Method::Adaptive { max_step, .. } => max_step.min(1e-4),
+            Method::Fixed { step } => step,
+        };
+        let mut s = Stepper {
+            method,
+            t0: t,
+            y0: y,
+            t1: t,
+            y1: y,
+            step_mode: mode,
+            mode,
+            h_dense: 0.0,
+            cont: [[0.0; N]; 7],
+            dense_ready: false,
+            f1: [0.0; N],
+            f1_ready: false,
+            h,
+            g1: [f64::NAN; MAX_EVENTS],
+            fired_at_t1: 0,
+            fired_sign: 0,
+            stats: Stats::default(),
+        };
+        s.refresh_events(sys);
+        s
+    }
+
+    fn refresh_events<S: System<N, Mode = M>>(&mut self, sys: &S) {
+        let ne = sys.num_events();
+        sys.events(self.t1, &self.y1, &self.mode, &mut self.g1[..ne]);
+    }
+
+    /// Restart from (t, y): forget the step (after an input change).
+    pub fn restart<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: [f64; N]) {
+        self.t0 = t;
+        self.t1 = t;
+        self.y0 = y;
+        self.y1 = y;
+        self.mode = sys.mode_at(t, &y);
+        self.step_mode = self.mode;
+        self.dense_ready = false;
+        self.f1_ready = false;
+        self.fired_at_t1 = 0;
+        self.refresh_events(sys);
+    }
+
+    /// Write the complete integrator state (little-endian), modes through `put_mode`.
+    pub fn encode(&self, w: &mut super::codec::Writer, put_mode: impl Fn(&M, &mut super::codec::Writer)) {
+        match self.method {
+            Method::Adaptive { rtol, atol, max_step } => {
+                w.u8(0);
+                w.f64(rtol);
+                w.f64(atol);
+                w.f64(max_step);
+            }
+            Method::Fixed { step } => {
+                w.u8(1);
+                w.f64(step);
+                w.f64(0.0);
+                w.f64(0.0);
+            }
+        }
+        w.f64(self.t0);
+        w.f64s(&self.y0);
+        w.f64(self.t1);
+        w.f64s(&self.y1);
+        put_mode(&self.step_mode, w);
+        put_mode(&self.mode, w);
+        w.f64(self.h_dense);
+        for row in &self.cont {
+            w.f64s(row);
+        }
+        w.bool(self.dense_ready);
+        w.f64s(&self.f1);
+        w.bool(self.f1_ready);
+        w.f64(self.h);
+        w.f64s(&self.g1);
+        w.u32(self.fired_at_t1);
+        w.u32(self.fired_sign);
+        w.u64(self.stats.rhs_evaluations);
+        w.u64(self.stats.accepted);
+        w.u64(self.stats.rejected);
+        w.u64(self.stats.events);
+    }
+
+    pub fn decode(r: &mut super::codec::Reader, get_mode: impl Fn(&mut super::codec::Reader) -> Result<M, String>) -> Result<Self, String> {
+        let kind = r.u8()?;
+        let (a, b, c) = (r.f64()?, r.f64()?, r.f64()?);
+        let method = match kind {
+            0 => Method::Adaptive { rtol: a, atol: b, max_step: c },
+            1 => Method::Fixed { step: a },
+            k => return Err(format!("unknown integration method {k}")),
+        };
+        let t0 = r.f64()?;
+        let y0 = r.f64_array::<N>()?;
+        let t1 = r.f64()?;
+        let y1 = r.f64_array::<N>()?;
+        let step_mode = get_mode(r)?;
+        let mode = get_mode(r)?;
+        let h_dense = r.f64()?;
+        let mut cont = [[0.0; N]; 7];
+        for row in cont.iter_mut() {
+            *row = r.f64_array::<N>()?;
+        }
+        let dense_ready = r.bool()?;
+        let f1 = r.f64_array::<N>()?;
+        let f1_ready = r.bool()?;
+        let h = r.f64()?;
+        let g1 = r.f64_array::<MAX_EVENTS>()?;
+        let fired_at_t1 = r.u32()?;
+        let fired_sign = r.u32()?;
+        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()? };
+        if !(t0.is_finite() && t1.is_finite() && t1 >= t0 && h.is_finite() && h > 0.0) {
+            return Err("integrator times or step out of range".into());
+        }
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, f1, f1_ready, h, g1, fired_at_t1, fired_sign, stats })
+    }
+
+    /// The state at t in [t0, t1] (t1 itself exactly).
+    pub fn state_at(&self, t: f64) -> [f64; N] {
+        if t == self.t1 || !self.dense_ready {
+            return self.y1;
+        }
+        if t == self.t0 {
+            return self.y0;
+        }
+        self.dense(t)
+    }
+
+    #[inline]
+    fn dense(&self, t: f64) -> [f64; N] {
+        let x = (t - self.t0) / self.h_dense;
+        let x1 = 1.0 - x;
+        let c = &self.cont;
+        let mut y = [0.0; N];
+        for i in 0..N {
+            // Horner form: y0 + x (F1 + x1 (F2 + x (F3 + x1 (F4 + x (F5 + x1 (F6 + x F7))))))
+            let inner = c[5][i] + x * c[6][i];
+            let inner = c[4][i] + x1 * inner;
+            let inner = c[3][i] + x * inner;
+            let inner = c[2][i] + x1 * inner;
+            let inner = c[1][i] + x * inner;
+            let inner = c[0][i] + x1 * inner;
+            y[i] = self.y0[i] + x * inner;
+        }
+        y
+    }
+
+    /// Take one step, never past `t_limit`.
+    pub fn step<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64) -> Result<(), StepError> {
+        match self.method {
+            Method::Adaptive { rtol, atol, max_step } => self.step_adaptive(sys, t_limit, rtol, atol, max_step),
+            Method::Fixed { step } => self.step_fixed(sys, t_limit, step),
+        }
+    }
+
+    fn stages<S: System<N, Mode = M>>(&mut self, sys: &S, h: f64, k: &mut [[f64; N]; STAGES_EXT], mode: &M, frozen: bool) -> [f64; N] {
+        let t = self.t1;
+        let y = &self.y1;
+        let mut ys = [0.0; N];
+        for s in 1..STAGES {
+            for i in 0..N {
+                let mut acc = 0.0;
+                for j in 0..s {
+                    acc += A[s][j] * k[j][i];
+                }
+                ys[i] = y[i] + h * acc;
+            }
+            let ts = t + C[s] * h;
+            let m = if frozen { *mode } else { sys.mode_at(ts, &ys) };
+            sys.rhs(ts, &ys, &m, &mut k[s]);
+        }
+        self.stats.rhs_evaluations += (STAGES - 1) as u64;
+        let mut y_new = [0.0; N];
+        for i in 0..N {
+            let mut acc = 0.0;
+            for j in 0..STAGES {
+                acc += A[12][j] * k[j][i];
+            }
+            y_new[i] = y[i] + h * acc;
+        }
+        y_new
+    }
+
+    fn first_stage<S: System<N, Mode = M>>(&mut self, sys: &S, k0: &mut [f64; N]) {
+        if !self.f1_ready {
+            sys.rhs(self.t1, &self.y1, &self.mode, &mut self.f1);
+            self.stats.rhs_evaluations += 1;
+            self.f1_ready = true;
+        }
+        *k0 = self.f1;
+    }
+
+    /// Build the dense output of the step from t with length h and stages k (k[12] = f(t+h, y_new)).
+    fn build_dense<S: System<N, Mode = M>>(&mut self, sys: &S, h: f64, y_new: &[f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: &M) {
+        let t = self.t1;
+        let y = self.y1;
+        let mut ys = [0.0; N];
+        for s in 13..STAGES_EXT {
+            for i in 0..N {
+                let mut acc = 0.0;
+                for j in 0..s {
+                    acc += A[s][j] * k[j][i];
+                }
+                ys[i] = y[i] + h * acc;
+            }
+            sys.rhs(t + C[s] * h, &ys, mode, &mut k[s]);
+        }
+        self.stats.rhs_evaluations += 3;
+        for i in 0..N {
+            let delta = y_new[i] - y[i];
+            self.cont[0][i] = delta;
+            self.cont[1][i] = h * k[0][i] - delta;
+            self.cont[2][i] = 2.0 * delta - h * (k[0][i] + k[12][i]);
+            for r in 0..4 {
+                let mut acc = 0.0;
+                for j in 0..STAGES_EXT {
+                    acc += D[r][j] * k[j][i];
+                }
+                self.cont[3 + r][i] = h * acc;
+            }
+        }
+        self.h_dense = h;
+    }
+
+    fn step_fixed<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64, step: f64) -> Result<(), StepError> {
+        let t = self.t1;
+        let mut h = step;
+        if t + h > t_limit {
+            h = t_limit - t;
+        }
+        let mut k = [[0.0; N]; STAGES_EXT];
+        self.mode = sys.mode_at(t, &self.y1);
+        sys.rhs(t, &self.y1, &self.mode, &mut k[0]);
+        self.stats.rhs_evaluations += 1;
+        let mode = self.mode;
+        let mut y_new = self.stages(sys, h, &mut k, &mode, false);
+        let t_new = if h == t_limit - t { t_limit } else { t + h };
+        let m_end = sys.mode_at(t_new, &y_new);
+        sys.rhs(t_new, &y_new, &m_end, &mut k[12]);
+        self.stats.rhs_evaluations += 1;
+        if y_new.iter().any(|v| !v.is_finite()) {
+            return Err(StepError::NonFinite { t });
+        }
+        self.build_dense(sys, h, &y_new, &mut k, &mode);
+        sys.project(&mut y_new);
+        self.t0 = t;
+        self.y0 = self.y1;
+        self.t1 = t_new;
+        self.y1 = y_new;
+        self.step_mode = mode;
+        self.mode = m_end;
+        self.dense_ready = true;
+        self.f1_ready = false;
+        self.stats.accepted += 1;
+        Ok(())
+    }
+
+    fn step_adaptive<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64, rtol: f64, atol: f64, max_step: f64) -> Result<(), StepError> {
+        let t = self.t1;
+        let y = self.y1;
+        let mode = self.mode;
+        let mut k = [[0.0; N]; STAGES_EXT];
+        let mut k0 = [0.0; N];
+        self.first_stage(sys, &mut k0);
+        k[0] = k0;
+        let mut rejected_before = false;
+        loop {
+            let mut h = self.h.min(max_step);
+            let remaining = t_limit - t;
+            let mut lands = false;
+            if h >= remaining || remaining - h < 1e-3 * h {
+                h = remaining;
+                lands = true;
+            }
+            if !(h > 16.0 * f64::EPSILON * t.abs().max(1e-300)) || h <= 0.0 {
+                return Err(StepError::StepTooSmall { t, h });
+            }
+            let y_new = self.stages(sys, h, &mut k, &mode, true);
+            // Error estimate (Hairer's stretched norm of the 5th- and 3rd-order estimators).
+            let (mut err5, mut err3) = (0.0, 0.0);
+            for i in 0..N {
+                let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+                let mut e5 = 0.0;
+                let mut b = 0.0;
+                for j in 0..STAGES {
+                    e5 += E5[j] * k[j][i];
+                    b += A[12][j] * k[j][i];
+                }
+                let e3 = b - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i];
+                err5 += (e5 / sk).powi(2);
+                err3 += (e3 / sk).powi(2);
+            }
+            let deno = err5 + 0.01 * err3;
+            let err = if deno > 0.0 { h * err5 / (deno * N as f64).sqrt() } else { 0.0 };
+            if !err.is_finite() || y_new.iter().any(|v| !v.is_finite()) {
+                self.stats.rejected += 1;
+                self.h = 0.1 * h;
+                rejected_before = true;
+                if self.h < 1e-15 * t.abs().max(1.0) {
+                    return Err(StepError::NonFinite { t });
+                }
+                continue;
+            }
+            let mut fac = 0.9 * err.powf(-1.0 / 8.0);
+            fac = fac.clamp(1.0 / 3.0, 6.0);
+            if err > 1.0 {
+                self.stats.rejected += 1;
+                self.h = h * fac.min(1.0);
+                rejected_before = true;
+                continue;
+            }
+            if rejected_before {
+                fac = fac.min(1.0);
+            }
+            // Accepted.
+            let t_new = if lands { t_limit } else { t + h };
+            sys.rhs(t_new, &y_new, &mode, &mut k[12]);
+            self.stats.rhs_evaluations += 1;
+            self.stats.accepted += 1;
+            self.h = h * fac;
+            self.finish_step(sys, t, t_new, h, y_new, &mut k, mode);
+            return Ok(());
+        }
+    }
+
+    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
+        let ne = sys.num_events();
+        let mut g_new = [f64::NAN; MAX_EVENTS];
+        sys.events(t_new, &y_new, &mode, &mut g_new[..ne]);
+        // Which events change sign over [t, t_new]?
+        let mut crossing = [false; MAX_EVENTS];
+        let mut any = false;
+        for i in 0..ne {
+            let (a, b) = (self.g1[i], g_new[i]);
+            if !a.is_finite() || !b.is_finite() {
+                continue;
+            }
+            let mut start_pos = sign_pos(a);
+            if self.fired_at_t1 & (1 << i) != 0 {
+                // Fired at t: its sign is the side it crossed to, whatever rounding says.
+                let after = self.fired_sign & (1 << i) != 0;
+                if after != start_pos && sign_pos(b) == start_pos {
+                    // The located root was a hair early: no second crossing.
+                    continue;
+                }
+                start_pos = after;
+            }
+            if start_pos != sign_pos(b) {
+                crossing[i] = true;
+                any = true;
+            }
+        }
+        self.build_dense(sys, h, &y_new, k, &mode);
+        let (y_start, t_start) = (self.y1, t);
+        self.t0 = t_start;
+        self.y0 = y_start;
+        self.dense_ready = true;
+        self.step_mode = mode;
+        self.fired_at_t1 = 0;
+        self.fired_sign = 0;
+        if !any {
+            self.t1 = t_new;
+            let mut y1 = y_new;
+            sys.project(&mut y1);
+            self.y1 = y1;
+            self.f1 = k[12];
+            self.f1_ready = true;
+            self.g1 = g_new;
+            // After projection the FSAL value is still f at the unprojected point; the
+            // difference is at round-off level and is deterministic.
+            return;
+        }
+        // Locate every crossing on the dense output; cut at the earliest.
+        let mut t_event = t_new;
+        let mut roots = [f64::NAN; MAX_EVENTS];
+        for i in 0..ne {
+            if !crossing[i] {
+                continue;
+            }
+            let (mut a, mut b) = (t_start, t_new);
+            let mut fa = if self.g1[i].is_finite() { self.g1[i] } else { 0.0 };
+            let mut fb = g_new[i];
+            if fa == 0.0 {
+                fa = if fb > 0.0 { -f64::MIN_POSITIVE } else { f64::MIN_POSITIVE };
+            }
+            let mut side = 0i8;
+            for _ in 0..100 {
+                let m = (a * fb - b * fa) / (fb - fa);
+                let m = if m > a && m < b { m } else { 0.5 * (a + b) };
+                let ym = self.dense(m);
+                let fm = sys.event(i, m, &ym, &mode);
+                if !fm.is_finite() {
+                    break;
+                }
+                if sign_pos(fm) == sign_pos(fb) {
+                    b = m;
+                    fb = fm;
+                    if side == 1 {
+                        fa *= 0.5;
+                    }
+                    side = 1;
+                } else {
+                    a = m;
+                    fa = fm;
+                    if side == -1 {
+                        fb *= 0.5;
+                    }
+                    side = -1;
+                }
+                if b - a <= 4.0 * f64::EPSILON * b.abs().max(1e-3) {
+                    break;
+                }
+            }
+            // The root is taken at b: the first instant on the far side.
+            roots[i] = b;
+            if b < t_event {
+                t_event = b;
+            }
+        }
+        let tol = 8.0 * f64::EPSILON * t_event.abs().max(1e-3);
+        let mut y_event = if t_event == t_new { y_new } else { self.dense(t_event) };
+        for i in 0..ne {
+            if crossing[i] && roots[i] - t_event <= tol {
+                let dir: i8 = if sign_pos(g_new[i]) { 1 } else { -1 };
+                let mut m = self.mode;
+                sys.switch(&mut m, i, dir);
+                self.mode = m;
+                self.fired_at_t1 |= 1 << i;
+                if dir > 0 {
+                    self.fired_sign |= 1 << i;
+                }
+                self.stats.events += 1;
+            }
+        }
+        sys.project(&mut y_event);
+        self.t1 = t_event;
+        self.y1 = y_event;
+        self.f1_ready = false;
+        let mode_after = self.mode;
+        sys.events(t_event, &self.y1, &mode_after, &mut self.g1[..ne]);
+    }
+}
