@@ -13,4 +13,5 @@ pub mod vehicle;
 
 pub use params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel};
 pub mod sim;
+pub mod single_sphere;
 pub use sim::{calculated, decode_parameters, encode_parameters, initial_outputs, Calculated, ModelError, Outputs, Simulation};
