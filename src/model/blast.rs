@@ -155,9 +155,11 @@ struct Piece {
     mid: f64,
     inv_half: f64,
     coeffs: [f64; CHEB_N],
+    /// Chebyshev coefficients of the derivative (d/dx, x in [-1, 1]).
+    deriv: [f64; CHEB_N],
 }
 
-const EMPTY_PIECE: Piece = Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, coeffs: [0.0; CHEB_N] };
+const EMPTY_PIECE: Piece = Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, coeffs: [0.0; CHEB_N], deriv: [0.0; CHEB_N] };
 
 /// Arrival time of the front t_a(r) = t_det + integral_0^r dx / c(x) (SPEC 3.4).
 ///
@@ -209,6 +211,26 @@ impl ArrivalTime {
         self.t_det + self.travel_time(r)
     }
 
+    /// Absolute arrival time and the front speed c(r), from one interpolant lookup
+    /// (c = 1 / (dt_a/dr); agrees with `FrontSpeed::speed` to ~1e-13 relative).
+    #[inline]
+    pub fn at_with_speed(&self, r: f64) -> (f64, f64) {
+        if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
+            return (self.at(r), self.front.speed(r));
+        }
+        let key = r.to_bits() >> KEY_SHIFT;
+        let slot = (key as usize) & (SLOTS - 1);
+        let mut cache = self.cache.borrow_mut();
+        if cache[slot].key != key {
+            cache[slot] = self.build_piece(key);
+        }
+        let p = &cache[slot];
+        let x = (r - p.mid) * p.inv_half;
+        let t = clenshaw(&p.coeffs, x);
+        let dt_dr = clenshaw(&p.deriv, x) * p.inv_half;
+        (self.t_det + t, 1.0 / dt_dr)
+    }
+
     /// The distance the front has reached at absolute time t (inverse of `at`), by Newton.
     pub fn front_radius(&self, t: f64, guess: f64) -> f64 {
         let target = t - self.t_det;
@@ -251,7 +273,14 @@ impl ArrivalTime {
             *c = 2.0 * s / CHEB_N as f64;
         }
         coeffs[0] *= 0.5;
-        Piece { key, mid, inv_half: 1.0 / half, coeffs }
+        // Derivative series: d_{k-1} = d_{k+1} + 2 k c_k, with d_{n-1} = d_n = 0 and d_0 halved.
+        let mut deriv = [0.0; CHEB_N];
+        for k in (1..CHEB_N).rev() {
+            let next = if k + 1 < CHEB_N { deriv[k + 1] } else { 0.0 };
+            deriv[k - 1] = next + 2.0 * k as f64 * coeffs[k];
+        }
+        deriv[0] *= 0.5;
+        Piece { key, mid, inv_half: 1.0 / half, coeffs, deriv }
     }
 }
 
@@ -293,6 +322,12 @@ fn dewey_fit(s: f64, (c, e): (f64, f64)) -> f64 {
 
 impl DeweyParams {
     pub fn at(s: f64) -> DeweyParams {
+        if s >= DEWEY_S0 {
+            // One logarithm for the four power laws.
+            let l = s.ln();
+            let f = |(c, e): (f64, f64)| c * (e * l).exp();
+            return DeweyParams { vs: f(DEWEY_FITS[0]), alpha: f(DEWEY_FITS[1]), beta: f(DEWEY_FITS[2]), a: f(DEWEY_FITS[3]) };
+        }
         DeweyParams {
             vs: dewey_fit(s, DEWEY_FITS[0]),
             alpha: dewey_fit(s, DEWEY_FITS[1]),
@@ -433,6 +468,18 @@ mod tests {
             worst = worst.max(rel(ta.travel_time(r), e));
         }
         assert!(worst < 1e-13, "worst relative error {worst:e}");
+    }
+
+    #[test]
+    fn speed_from_interpolant_matches_formula() {
+        let f = FrontSpeed { a: 1943.0, b: -1.397, c_inf: 343.0 };
+        let ta = ArrivalTime::new(f, 0.25);
+        for i in 0..500 {
+            let r = 0.002 * 1.02f64.powi(i);
+            let (t, c) = ta.at_with_speed(r);
+            assert_eq!(t, ta.at(r));
+            assert!(rel(c, f.speed(r)) < 1e-11, "r = {r}: {c} vs {}", f.speed(r));
+        }
     }
 
     #[test]

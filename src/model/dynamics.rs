@@ -51,7 +51,8 @@ impl Blast {
     #[inline]
     pub fn centre(&self, d: f64) -> CentreBlast {
         let (ps, tau) = self.law.at(d);
-        CentreBlast { ps, tau, c: self.arrival.front.speed(d), ta: self.arrival.at(d) }
+        let (ta, c) = self.arrival.at_with_speed(d);
+        CentreBlast { ps, tau, c, ta }
     }
 
     /// Wind speed along the ray at distance d, time t, given that it has started.

@@ -398,31 +398,31 @@ impl Simulation {
         std::mem::take(&mut self.pending_warnings)
     }
 
-    fn warn(&mut self, flag: u8, text: String) {
+    fn warn(&mut self, flag: u8, text: impl FnOnce() -> String) {
         if self.warned & flag == 0 {
             self.warned |= flag;
-            self.pending_warnings.push(text);
+            self.pending_warnings.push(text());
         }
     }
 
     fn check_scaled_distance(&mut self, s: f64, who: &str, t: f64) {
         let (blast_model, wind_model, sound_speed) = (self.params.blast_model, self.params.wind_model, self.params.sound_speed);
         if blast_model == BlastModel::Sadovskiy && !(SADOVSKIY_RANGE.0..=SADOVSKIY_RANGE.1).contains(&s) {
-            self.warn(WARN_SADOVSKIY, format!(
+            self.warn(WARN_SADOVSKIY, || format!(
                 "validity: scaled distance S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is outside the range of Sadovskiy's fit [{}, {}]; the overpressure and duration are extrapolated",
                 SADOVSKIY_RANGE.0, SADOVSKIY_RANGE.1
             ));
         }
         if wind_model != WindModel::None {
             if !(DEWEY_RANGE.0..=DEWEY_RANGE.1).contains(&s) {
-                self.warn(WARN_DEWEY, format!(
+                self.warn(WARN_DEWEY, || format!(
                     "validity: scaled distance S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is outside the range of Dewey's wind fits [{}, {}]; the wind is extrapolated",
                     DEWEY_RANGE.0, DEWEY_RANGE.1
                 ));
             }
             let mach = DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed;
             if mach >= 1.0 {
-                self.warn(WARN_MACH, format!(
+                self.warn(WARN_MACH, || format!(
                     "validity: the peak blast wind at S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is Mach {mach:.3}; a constant drag coefficient needs subsonic wind (Mach < 1)"
                 ));
             }
@@ -599,33 +599,69 @@ fn normalize_quaternion(y: &mut State) {
     }
 }
 
-/// Maximum of a unimodal function on [a, b] by golden section (to ~1e-12 relative in t).
+/// Maximum of f on [a, b] (unimodal near its maximum) by Brent's method: parabolic
+/// steps with golden-section safeguards, to a bracket of 1e-8 of the initial width
+/// (the value is then exact to far better than 1e-9 relative).
 fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let g = 0.5 * (3.0 - 5f64.sqrt());
     let (mut a, mut b) = (a, b);
-    let mut x1 = b - g * (b - a);
-    let mut x2 = a + g * (b - a);
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    let mut best = f1.max(f2);
-    let width = b - a;
-    for _ in 0..60 {
-        if b - a <= 1e-8 * width {
+    let tol = 1e-8 * (b - a);
+    let mut x = a + g * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = -f(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let mut best = -fx;
+    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
             break;
         }
-        if f1 > f2 {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - g * (b - a);
-            f1 = f(x1);
-            best = best.max(f1);
+        let mut golden = true;
+        if e.abs() > tol {
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * tol || b - u < 2.0 * tol {
+                    d = if x < m { tol } else { -tol };
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x < m { b - x } else { a - x };
+            d = g * e;
+        }
+        let u = if d.abs() >= tol { x + d } else { x + tol.copysign(d) };
+        let fu = -f(u);
+        best = best.max(-fu);
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
         } else {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + g * (b - a);
-            f2 = f(x2);
-            best = best.max(f2);
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
         }
     }
     best

@@ -1,0 +1,162 @@
+//! Model benchmarks (issue 2), run by `cargo xtask bench` (or `cargo bench --bench model`).
+//! Writes target/bench/model.json: medians over repeated runs, one core.
+
+use quadblast::model::blast::friedlander;
+use quadblast::model::dynamics::{initial_state, Model, N};
+use quadblast::model::quadrature::Rule;
+use quadblast::model::sphere::{planar_force, planar_phase, CentreBlast};
+use quadblast::model::{Parameters, Simulation};
+use std::hint::black_box;
+use std::time::Instant;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let n = v.len();
+    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+}
+
+/// Seconds per call of `f`, median over `runs` batches of `batch` calls.
+fn time_it(runs: usize, batch: usize, mut f: impl FnMut()) -> f64 {
+    for _ in 0..batch.min(10) {
+        f();
+    }
+    let mut v = Vec::with_capacity(runs);
+    for _ in 0..runs {
+        let t = Instant::now();
+        for _ in 0..batch {
+            f();
+        }
+        v.push(t.elapsed().as_secs_f64() / batch as f64);
+    }
+    median(v)
+}
+
+fn on_ray(d0: f64, theta: f64, phi: f64) -> Parameters {
+    let (t, f) = (theta.to_radians(), phi.to_radians());
+    Parameters { initial_x: d0 * f.sin() * t.cos(), initial_y: d0 * f.sin() * t.sin(), initial_z: d0 * f.cos(), ..Parameters::default() }
+}
+
+fn scenario(p: &Parameters, h: f64) -> f64 {
+    let mut sim = Simulation::new(p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+    let n = (0.09 / h).round() as usize;
+    for _ in 0..n {
+        sim.advance(h).unwrap();
+    }
+    sim.outputs().p
+}
+
+fn main() {
+    let runs = 25;
+    let p = Parameters::default();
+
+    // One 90-ms default scenario: one communication step of 90 ms, and 900 steps of 0.1 ms.
+    let t_scenario = time_it(runs, 4, || {
+        black_box(scenario(black_box(&p), 0.09));
+    });
+    let t_scenario_900 = time_it(runs, 4, || {
+        black_box(scenario(black_box(&p), 1e-4));
+    });
+    let stats = {
+        let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+        sim.advance(0.09).unwrap();
+        sim.stats()
+    };
+
+    // One right-hand-side evaluation, mid-pulse (all spheres loaded).
+    let model = Model::new(&p);
+    let mut y = initial_state(&p);
+    let t_mid = 5.2e-3;
+    y[3] = 0.3;
+    let mode = model.mode_at(t_mid, &y);
+    let mut dy = [0.0; N];
+    let t_rhs = time_it(runs, 20000, || {
+        black_box(model.rhs(black_box(t_mid), black_box(&y), &[4.905; 4], &mode, &mut dy));
+    });
+
+    // Closed-form sphere force against the paper's 100-node trapezoid in gamma (SPEC 4.1 case).
+    let (r, c, ps, tau) = (0.15, 343.0, 1e4, 1e-3);
+    let b = CentreBlast { ps, tau, c, ta: r / c };
+    let kappa = r / (c * tau);
+    let closed = |t: f64| planar_force(r, &b, t, planar_phase((t - b.ta) / tau, kappa));
+    let trapezoid = |t: f64| {
+        let n = 99;
+        let mut s = 0.0;
+        let mut prev = 0.0;
+        for i in 0..=n {
+            let g = std::f64::consts::PI * i as f64 / n as f64;
+            let u = -g.cos();
+            let h = ps * friedlander((t - r / c * (1.0 + u)) / tau) * u * g.sin();
+            if i > 0 {
+                s += 0.5 * (h + prev) * (std::f64::consts::PI / n as f64);
+            }
+            prev = h;
+        }
+        -2.0 * std::f64::consts::PI * r * r * s
+    };
+    let fine = Rule::new(60);
+    let exact = |t: f64| {
+        let s0 = (t - b.ta) / tau;
+        let u1 = (s0 / kappa).min(1.0);
+        if u1 <= -1.0 {
+            return 0.0;
+        }
+        let f = |u: f64| ps * friedlander(s0 - kappa * u) * u;
+        let m = 0.5 * (u1 - 1.0);
+        -2.0 * std::f64::consts::PI * r * r * (fine.integrate(-1.0, m, f) + fine.integrate(m, u1, f))
+    };
+    let grid: Vec<f64> = (0..=4000).map(|i| i as f64 * 1e-6).collect();
+    let max_exact = grid.iter().map(|&t| exact(t).abs()).fold(0.0, f64::max);
+    let err = |f: &dyn Fn(f64) -> f64| grid.iter().map(|&t| (f(t) - exact(t)).abs()).fold(0.0, f64::max) / max_exact;
+    let err_closed = err(&closed);
+    let err_trap = err(&trapezoid);
+    let mut k = 0usize;
+    let t_closed = time_it(runs, 20000, || {
+        k = (k + 1) % grid.len();
+        black_box(closed(black_box(grid[k])));
+    });
+    let t_trap = time_it(runs, 2000, || {
+        k = (k + 1) % grid.len();
+        black_box(trapezoid(black_box(grid[k])));
+    });
+
+    // The paper's 36 cases (SPEC 8.3), one 90-ms step each.
+    let cases: Vec<Parameters> = [2.5, 5.0, 7.5, 10.0, 12.5, 15.0]
+        .iter()
+        .flat_map(|&d0| (0..6).map(move |i| on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64)))
+        .collect();
+    let t_grid = time_it(runs.min(21), 1, || {
+        for c in &cases {
+            black_box(scenario(c, 0.09));
+        }
+    });
+
+    let paper_simulink = 1.098;
+    let json = serde_json::json!({
+        "machine": "one core; medians over >= 20 runs",
+        "scenario_90ms_s": t_scenario,
+        "scenario_90ms_900_steps_s": t_scenario_900,
+        "speedup_vs_paper_simulink": paper_simulink / t_scenario,
+        "paper_simulink_mean_s": paper_simulink,
+        "scenario_rhs_evaluations": stats.rhs_evaluations,
+        "scenario_steps_accepted": stats.accepted,
+        "scenario_steps_rejected": stats.rejected,
+        "scenario_events": stats.events,
+        "rhs_evaluation_s": t_rhs,
+        "sphere_force_closed_form_s": t_closed,
+        "sphere_force_trapezoid_100_s": t_trap,
+        "closed_form_speedup": t_trap / t_closed,
+        "closed_form_max_error_rel": err_closed,
+        "trapezoid_max_error_rel": err_trap,
+        "grid_36_cases_s": t_grid,
+        "targets": {"scenario_90ms_s": 0.5e-3, "grid_36_cases_s": 20e-3, "closed_form_speedup": 10.0},
+    });
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("model.json");
+    // Keep what other benchmarks (the FMU's) wrote into the same file.
+    let mut doc: serde_json::Value = std::fs::read_to_string(&path).ok().and_then(|s| serde_json::from_str(&s).ok()).unwrap_or(serde_json::json!({}));
+    doc["model"] = json;
+    std::fs::write(&path, serde_json::to_string_pretty(&doc).unwrap()).unwrap();
+    println!("{}", serde_json::to_string_pretty(&doc["model"]).unwrap());
+    println!("written {}", path.display());
+}
