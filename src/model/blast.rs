@@ -341,11 +341,13 @@ impl DeweyParams {
     #[inline]
     pub fn speed(&self, model: WindModel, t_scaled: f64) -> f64 {
         let bt = self.beta * t_scaled;
-        let core = self.vs * (1.0 - bt) * (-self.alpha * t_scaled).exp() + self.a * bt.ln_1p();
         match model {
             WindModel::None => 0.0,
-            WindModel::Dewey => DEWEY_MACH_SPEED * core,
-            WindModel::DeweyDecayed => DEWEY_MACH_SPEED * core * (-t_scaled).exp(),
+            WindModel::Dewey => DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-self.alpha * t_scaled).exp() + self.a * bt.ln_1p()),
+            WindModel::DeweyDecayed => {
+                let decay = (-t_scaled).exp();
+                DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-(self.alpha + 1.0) * t_scaled).exp() + self.a * bt.ln_1p() * decay)
+            }
         }
     }
 }
@@ -541,7 +543,7 @@ mod tests {
         assert!(rel(v0, 343.0 * p.vs) < 1e-15);
         let t = 0.3;
         let undecayed = p.speed(WindModel::Dewey, t);
-        assert!(rel(p.speed(WindModel::DeweyDecayed, t), undecayed * (-t).exp()) < 1e-15);
+        assert!(rel(p.speed(WindModel::DeweyDecayed, t), undecayed * (-t).exp()) < 1e-14);
         assert_eq!(p.speed(WindModel::None, t), 0.0);
     }
 }

@@ -284,6 +284,31 @@ impl Model {
         }
     }
 
+    /// Bounds on |sum of blast forces| and |blast moment| from (t, y) on, valid while the
+    /// vehicle keeps its distance: when every sphere is engulfed by a planar wave and at
+    /// least three durations past its front (s0 >= 3), each sphere's force magnitude
+    /// 2 kappa/3 e^(-s0) |2 - s0| (to leading order) only decreases, so the sums of the
+    /// present magnitudes bound the future. None where that does not hold.
+    pub fn decaying_blast_bounds(&self, t: f64, y: &State, mode: &Mode) -> Option<(f64, f64)> {
+        let blast = self.blast.as_ref()?;
+        if blast.geometry != WaveGeometry::Planar || mode.phase.iter().any(|p| *p != Phase::Passed) {
+            return None;
+        }
+        let k = self.kinematics(y);
+        let (mut f, mut m) = (0.0, 0.0);
+        for i in 0..5 {
+            let d = (k.pos[i] - blast.charge).norm();
+            let b = blast.centre(d);
+            if (t - b.ta) / b.tau < 3.0 {
+                return None;
+            }
+            let fi = sphere::planar_force(self.vehicle.radii[i], &b, t, Phase::Passed).abs();
+            f += fi;
+            m += fi * self.vehicle.offsets[i].norm();
+        }
+        Some((f, m))
+    }
+
     /// One event function (for the root finder): computes only sphere `index / 4`.
     pub fn event(&self, index: usize, t: f64, y: &State, mode: &Mode) -> f64 {
         let Some(blast) = &self.blast else { return f64::NAN };

@@ -343,6 +343,14 @@ impl Simulation {
             self.peak_until = until;
             return;
         }
+        // Far into the decay no new maximum can appear: skip the search.
+        let ya = self.stepper.state_at(a);
+        if let Some((bf, bm)) = self.model.decaying_blast_bounds(a, &ya, &mode) {
+            if bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment {
+                self.peak_until = until;
+                return;
+            }
+        }
         let eval = |t: f64| -> (f64, f64) {
             let y = self.stepper.state_at(t);
             self.blast_magnitudes(t, &y, &mode)

@@ -42,26 +42,71 @@ pub fn planar_phase(s0: f64, kappa: f64) -> Phase {
     }
 }
 
+/// Coefficients of (sinh k - k cosh k) / k^2 = -sum_{n>=1} 2n k^(2n-1) / (2n+1)!, as a
+/// polynomial in k^2 after factoring k out (n = 1..10; enough for k < 0.5).
+const SINH_SERIES: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut n = 1;
+    while n <= 10 {
+        // (2n+1)!
+        let mut f = 1.0;
+        let mut j = 2;
+        while j <= 2 * n + 1 {
+            f *= j as f64;
+            j += 1;
+        }
+        c[n - 1] = -2.0 * n as f64 / f;
+        n += 1;
+    }
+    c
+};
+
+/// Coefficients of 1 - (1 + L) e^(-L) = sum_{m>=2} (-1)^m (m-1) L^m / m!, as a polynomial
+/// in L after factoring L^2 out (m = 2..21; enough for |L| < 0.5).
+const GAMMA2_SERIES: [f64; 20] = {
+    let mut c = [0.0; 20];
+    let mut m = 2;
+    let mut fact = 2.0;
+    while m <= 21 {
+        let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
+        c[m - 2] = sign * (m - 1) as f64 / fact;
+        m += 1;
+        fact *= m as f64;
+    }
+    c
+};
+
+/// sinh k by its Taylor series for k < 0.5 (k + k^3/3! + ... + k^17/17!), else libm.
+#[inline]
+fn sinh(k: f64) -> f64 {
+    const C: [f64; 9] = {
+        let mut c = [0.0; 9];
+        let mut i = 0;
+        let mut f = 1.0;
+        while i < 9 {
+            c[i] = 1.0 / f;
+            f *= ((2 * i + 2) * (2 * i + 3)) as f64;
+            i += 1;
+        }
+        c
+    };
+    if k.abs() < 0.5 {
+        k * horner(&C, k * k)
+    } else {
+        k.sinh()
+    }
+}
+
+#[inline]
+fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &ci| acc * x + ci)
+}
+
 /// (sinh k - k cosh k) / k^2, by its series for small k (no cancellation).
 #[inline]
 fn sinh_minus_kcosh_over_k2(k: f64) -> f64 {
     if k < 0.5 {
-        // -sum_{n>=1} 2n k^(2n-1) / (2n+1)!
-        let k2 = k * k;
-        let mut term = k / 3.0; // n = 1: 2 k / 3! = k/3
-        let mut sum = term;
-        let mut n = 1.0;
-        loop {
-            // ratio of term n+1 to term n: (n+1)/n * k^2 / ((2n+2)(2n+3))
-            let next = term * (n + 1.0) / n * k2 / ((2.0 * n + 2.0) * (2.0 * n + 3.0));
-            sum += next;
-            if next <= 1e-18 * sum || n > 60.0 {
-                break;
-            }
-            term = next;
-            n += 1.0;
-        }
-        -sum
+        k * horner(&SINH_SERIES, k * k)
     } else {
         (k.sinh() - k * k.cosh()) / (k * k)
     }
@@ -71,20 +116,7 @@ fn sinh_minus_kcosh_over_k2(k: f64) -> f64 {
 #[inline]
 fn gamma2(l: f64) -> f64 {
     if l.abs() < 0.5 {
-        // sum_{m>=2} (-1)^m (m-1) L^m / m!
-        let mut pow_over_fact = l * l / 2.0; // L^m / m! at m = 2
-        let mut sum = pow_over_fact;
-        let mut m = 2.0;
-        loop {
-            pow_over_fact *= -l / (m + 1.0);
-            let term = m * pow_over_fact; // (m+1-1) = m
-            sum += term;
-            if term.abs() <= 1e-18 * sum.abs() || m > 80.0 {
-                break;
-            }
-            m += 1.0;
-        }
-        sum
+        l * l * horner(&GAMMA2_SERIES, l)
     } else {
         1.0 - (1.0 + l) * (-l).exp()
     }
@@ -107,7 +139,7 @@ pub fn planar_integral(s0: f64, kappa: f64, phase: Phase) -> f64 {
             let l = s0 + kappa;
             (gamma2(l) - kappa * l * (-l).exp()) / (kappa * kappa)
         }
-        Phase::Passed => 2.0 * (-s0).exp() * ((1.0 + s0) * sinh_minus_kcosh_over_k2(kappa) + kappa.sinh()),
+        Phase::Passed => 2.0 * (-s0).exp() * ((1.0 + s0) * sinh_minus_kcosh_over_k2(kappa) + sinh(kappa)),
     }
 }
 
@@ -228,6 +260,9 @@ mod tests {
 
     #[test]
     fn series_branches_match_direct_forms() {
+        for k in [0.0, 1e-5, 0.1, 0.3, 0.4999, 0.7] {
+            assert!((sinh(k) - f64::sinh(k)).abs() <= 2e-16 * f64::sinh(k).max(1e-300), "sinh {k}");
+        }
         for k in [0.49, 0.499_999, 0.3] {
             let direct = (f64::sinh(k) - k * f64::cosh(k)) / (k * k);
             assert!((sinh_minus_kcosh_over_k2(k) - direct).abs() < 1e-14);
