@@ -157,9 +157,13 @@ struct Piece {
     coeffs: [f64; CHEB_N],
     /// Chebyshev coefficients of the derivative (d/dx, x in [-1, 1]).
     deriv: [f64; CHEB_N],
+    /// Dewey's four parameters at S = r / W^(1/3) (when the piece lies on one side of S0).
+    dewey: [[f64; CHEB_N]; 4],
+    dewey_ok: bool,
 }
 
-const EMPTY_PIECE: Piece = Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, coeffs: [0.0; CHEB_N], deriv: [0.0; CHEB_N] };
+const EMPTY_PIECE: Piece =
+    Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, coeffs: [0.0; CHEB_N], deriv: [0.0; CHEB_N], dewey: [[0.0; CHEB_N]; 4], dewey_ok: false };
 
 /// Arrival time of the front t_a(r) = t_det + integral_0^r dx / c(x) (SPEC 3.4).
 ///
@@ -171,19 +175,47 @@ const EMPTY_PIECE: Piece = Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, coeff
 pub struct ArrivalTime {
     pub front: FrontSpeed,
     pub t_det: f64,
+    /// W^(1/3), for the Dewey parameters kept in the same pieces.
+    pub w13: f64,
     rule: Rule,
     cache: RefCell<Box<[Piece; SLOTS]>>,
 }
 
 impl Clone for ArrivalTime {
     fn clone(&self) -> Self {
-        ArrivalTime { front: self.front, t_det: self.t_det, rule: self.rule.clone(), cache: RefCell::new(self.cache.borrow().clone()) }
+        ArrivalTime { front: self.front, t_det: self.t_det, w13: self.w13, rule: self.rule.clone(), cache: RefCell::new(self.cache.borrow().clone()) }
     }
 }
 
 impl ArrivalTime {
     pub fn new(front: FrontSpeed, t_det: f64) -> ArrivalTime {
-        ArrivalTime { front, t_det, rule: Rule::new(15), cache: RefCell::new(Box::new([EMPTY_PIECE; SLOTS])) }
+        ArrivalTime::with_charge(front, t_det, 1.0)
+    }
+
+    /// With the charge's W^(1/3), so that [`ArrivalTime::dewey`] can interpolate too.
+    pub fn with_charge(front: FrontSpeed, t_det: f64, w13: f64) -> ArrivalTime {
+        ArrivalTime { front, t_det, w13, rule: Rule::new(15), cache: RefCell::new(Box::new([EMPTY_PIECE; SLOTS])) }
+    }
+
+    /// Dewey's parameters at distance r (scaled distance r / W^(1/3)), from the piece's
+    /// interpolants (agree with [`DeweyParams::at`] to ~1e-14 relative) or directly
+    /// where a piece would straddle S0.
+    #[inline]
+    pub fn dewey(&self, r: f64) -> DeweyParams {
+        if r >= 1e-3 && r.is_finite() {
+            let key = r.to_bits() >> KEY_SHIFT;
+            let slot = (key as usize) & (SLOTS - 1);
+            let mut cache = self.cache.borrow_mut();
+            if cache[slot].key != key {
+                cache[slot] = self.build_piece(key);
+            }
+            let p = &cache[slot];
+            if p.dewey_ok {
+                let x = (r - p.mid) * p.inv_half;
+                return DeweyParams { vs: clenshaw(&p.dewey[0], x), alpha: clenshaw(&p.dewey[1], x), beta: clenshaw(&p.dewey[2], x), a: clenshaw(&p.dewey[3], x) };
+            }
+        }
+        DeweyParams::at(r / self.w13)
     }
 
     /// Travel time from the charge to distance r (no detonation time).
@@ -264,15 +296,7 @@ impl ArrivalTime {
             let x = mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos();
             *v = t_lo + self.rule.integrate(lo, x, |s| self.front.slowness(s));
         }
-        let mut coeffs = [0.0; CHEB_N];
-        for (k, c) in coeffs.iter_mut().enumerate() {
-            let mut s = 0.0;
-            for (j, v) in values.iter().enumerate() {
-                s += v * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / CHEB_N as f64).cos();
-            }
-            *c = 2.0 * s / CHEB_N as f64;
-        }
-        coeffs[0] *= 0.5;
+        let coeffs = chebyshev_coefficients(&values);
         // Derivative series: d_{k-1} = d_{k+1} + 2 k c_k, with d_{n-1} = d_n = 0 and d_0 halved.
         let mut deriv = [0.0; CHEB_N];
         for k in (1..CHEB_N).rev() {
@@ -280,8 +304,35 @@ impl ArrivalTime {
             deriv[k - 1] = next + 2.0 * k as f64 * coeffs[k];
         }
         deriv[0] *= 0.5;
-        Piece { key, mid, inv_half: 1.0 / half, coeffs, deriv }
+        let (s_lo, s_hi) = (lo / self.w13, hi / self.w13);
+        let dewey_ok = s_lo >= DEWEY_S0 || s_hi <= DEWEY_S0;
+        let mut dewey = [[0.0; CHEB_N]; 4];
+        if dewey_ok {
+            for (q, fit) in DEWEY_FITS.iter().enumerate() {
+                let mut vals = [0.0; CHEB_N];
+                for (j, v) in vals.iter_mut().enumerate() {
+                    let x = mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos();
+                    *v = dewey_fit(x / self.w13, *fit);
+                }
+                dewey[q] = chebyshev_coefficients(&vals);
+            }
+        }
+        Piece { key, mid, inv_half: 1.0 / half, coeffs, deriv, dewey, dewey_ok }
     }
+}
+
+/// Chebyshev coefficients (first one halved) from values at the Chebyshev nodes.
+fn chebyshev_coefficients(values: &[f64; CHEB_N]) -> [f64; CHEB_N] {
+    let mut coeffs = [0.0; CHEB_N];
+    for (k, c) in coeffs.iter_mut().enumerate() {
+        let mut s = 0.0;
+        for (j, v) in values.iter().enumerate() {
+            s += v * (std::f64::consts::PI * k as f64 * (j as f64 + 0.5) / CHEB_N as f64).cos();
+        }
+        *c = 2.0 * s / CHEB_N as f64;
+    }
+    coeffs[0] *= 0.5;
+    coeffs
 }
 
 #[inline]
@@ -481,6 +532,20 @@ mod tests {
             let (t, c) = ta.at_with_speed(r);
             assert_eq!(t, ta.at(r));
             assert!(rel(c, f.speed(r)) < 1e-11, "r = {r}: {c} vs {}", f.speed(r));
+        }
+    }
+
+    #[test]
+    fn dewey_from_pieces_matches_fits() {
+        let f = FrontSpeed { a: 1943.0, b: -1.397, c_inf: 343.0 };
+        let w13 = 10f64.cbrt();
+        let ta = ArrivalTime::with_charge(f, 0.0, w13);
+        for i in 0..800 {
+            let r = 0.01 * 1.01f64.powi(i);
+            let (a, b) = (ta.dewey(r), DeweyParams::at(r / w13));
+            for (x, y) in [(a.vs, b.vs), (a.alpha, b.alpha), (a.beta, b.beta), (a.a, b.a)] {
+                assert!(rel(x, y) < 1e-13, "r = {r}: {x} vs {y}");
+            }
         }
     }
 

@@ -3,7 +3,7 @@
 //! quaternion; the blast impulse as a state. Also the event functions that mark
 //! where the right-hand side is not smooth (SPEC section 6).
 
-use super::blast::{ArrivalTime, DeweyParams, FrontSpeed, PeakLaw};
+use super::blast::{ArrivalTime, FrontSpeed, PeakLaw};
 use super::params::{Parameters, WaveGeometry, WindModel};
 use super::quadrature::Rule;
 use super::sphere::{self, CentreBlast, Phase};
@@ -38,7 +38,7 @@ impl Blast {
         Blast {
             charge: Vector3::new(p.blast_x, p.blast_y, p.blast_z),
             law: PeakLaw::new(p),
-            arrival: ArrivalTime::new(front, p.detonation_time),
+            arrival: ArrivalTime::with_charge(front, p.detonation_time, p.charge_mass.cbrt()),
             geometry: p.wave_geometry,
             wind_model: p.wind_model,
             w13: p.charge_mass.cbrt(),
@@ -61,9 +61,8 @@ impl Blast {
         if self.wind_model == WindModel::None {
             return 0.0;
         }
-        let s = d / self.w13;
         let t_scaled = self.sound_speed * (t - ta) / self.w13;
-        DeweyParams::at(s).speed(self.wind_model, t_scaled)
+        self.arrival.dewey(d).speed(self.wind_model, t_scaled)
     }
 
     /// Free-field overpressure at distance d (cut Friedlander).
