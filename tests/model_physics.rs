@@ -302,3 +302,19 @@ fn shock_tube_experiment() {
         assert!(x.windows(2).all(|p| p[1] >= p[0] - 1e-9), "moves away monotonically");
     }
 }
+
+#[test]
+fn steps_may_end_a_hair_past_the_stop_time() {
+    // Hosts accumulate t += h, so the last step may end at 0.09000000000000001.
+    let p = Parameters::default();
+    let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+    for _ in 0..899 {
+        sim.advance(1e-4).unwrap();
+    }
+    sim.advance(0.09 - sim.time() + 1.5e-17).unwrap();
+    assert!(sim.time() > 0.09 && (sim.time() - 0.09).abs() < 1e-15, "{}", sim.time());
+    let reference = run(&p, 0.09, 0.09);
+    assert_close(&sim, &reference, 1e-8, 1e-10, "overshoot by rounding");
+    let e = sim.advance(1e-4).unwrap_err();
+    assert!(e.to_string().contains("stop time"), "{e}");
+}

@@ -268,11 +268,18 @@ impl Simulation {
             }
             self.restart_pending = false;
         }
-        let limit = match self.stop_time {
-            Some(stop) if target <= stop => stop,
-            _ => target,
+        // A step may end a hair past a defined stop time (hosts accumulate t + h in
+        // floating point); the FMU refuses more than that, so here the integration ends
+        // at the stop time and the dense output extends to the target.
+        let tolerance = 1e-9 * self.time.abs().max(1.0);
+        let (integrate_to, limit) = match self.stop_time {
+            Some(stop) if target > stop + tolerance => {
+                return Err(ModelError::BadStep(format!("the step to t = {target} s passes the stop time {stop} s")));
+            }
+            Some(stop) => (target.min(stop), stop),
+            None => (target, target),
         };
-        while self.stepper.t1 < target {
+        while self.stepper.t1 < integrate_to {
             // Peaks over the rest of the step we leave behind.
             if self.stepper.t1 > self.peak_until {
                 self.update_peaks(self.stepper.t1);
@@ -285,7 +292,7 @@ impl Simulation {
                 self.failed = true;
                 return Err(match e {
                     StepError::NonFinite { t } => ModelError::NonFinite { time: t },
-                    StepError::StepTooSmall { t, h } => ModelError::NonFinite { time: t.max(h * 0.0 + t) },
+                    StepError::StepTooSmall { t, h } => ModelError::BadStep(format!("the integration failed at t = {t} s: its step size fell to {h:e} s")),
                 });
             }
             let y1 = self.stepper.y1;
@@ -301,7 +308,7 @@ impl Simulation {
             }
             self.check_validity_during_run();
         }
-        self.update_peaks(target);
+        self.update_peaks(target.min(self.stepper.t1));
         self.state = self.stepper.state_at(target);
         if target != self.stepper.t1 {
             normalize_quaternion(&mut self.state);
