@@ -203,19 +203,27 @@ impl ArrivalTime {
     #[inline]
     pub fn dewey(&self, r: f64) -> DeweyParams {
         if r >= 1e-3 && r.is_finite() {
-            let key = r.to_bits() >> KEY_SHIFT;
-            let slot = (key as usize) & (SLOTS - 1);
-            let mut cache = self.cache.borrow_mut();
-            if cache[slot].key != key {
-                cache[slot] = self.build_piece(key);
-            }
-            let p = &cache[slot];
-            if p.dewey_ok {
-                let x = (r - p.mid) * p.inv_half;
-                return DeweyParams { vs: clenshaw(&p.dewey[0], x), alpha: clenshaw(&p.dewey[1], x), beta: clenshaw(&p.dewey[2], x), a: clenshaw(&p.dewey[3], x) };
+            let from_piece = self.with_piece(r, |p, x| {
+                p.dewey_ok.then(|| DeweyParams { vs: clenshaw(&p.dewey[0], x), alpha: clenshaw(&p.dewey[1], x), beta: clenshaw(&p.dewey[2], x), a: clenshaw(&p.dewey[3], x) })
+            });
+            if let Some(d) = from_piece {
+                return d;
             }
         }
         DeweyParams::at(r / self.w13)
+    }
+
+    /// Run `f` on the piece holding r (built on first use) with r's position x in [-1, 1].
+    #[inline]
+    fn with_piece<R>(&self, r: f64, f: impl FnOnce(&Piece, f64) -> R) -> R {
+        let key = r.to_bits() >> KEY_SHIFT;
+        let slot = (key as usize) & (SLOTS - 1);
+        let mut cache = self.cache.borrow_mut();
+        if cache[slot].key != key {
+            cache[slot] = self.build_piece(key);
+        }
+        let p = &cache[slot];
+        f(p, (r - p.mid) * p.inv_half)
     }
 
     /// Travel time from the charge to distance r (no detonation time).
@@ -227,14 +235,7 @@ impl ArrivalTime {
         if r < 1e-3 || !r.is_finite() {
             return self.front.travel_time_exact(r, &self.rule);
         }
-        let key = r.to_bits() >> KEY_SHIFT;
-        let slot = (key as usize) & (SLOTS - 1);
-        let mut cache = self.cache.borrow_mut();
-        if cache[slot].key != key {
-            cache[slot] = self.build_piece(key);
-        }
-        let p = &cache[slot];
-        clenshaw(&p.coeffs, (r - p.mid) * p.inv_half)
+        self.with_piece(r, |p, x| clenshaw(&p.coeffs, x))
     }
 
     /// Absolute arrival time t_det + travel time.
@@ -250,16 +251,7 @@ impl ArrivalTime {
         if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
             return (self.at(r), self.front.speed(r));
         }
-        let key = r.to_bits() >> KEY_SHIFT;
-        let slot = (key as usize) & (SLOTS - 1);
-        let mut cache = self.cache.borrow_mut();
-        if cache[slot].key != key {
-            cache[slot] = self.build_piece(key);
-        }
-        let p = &cache[slot];
-        let x = (r - p.mid) * p.inv_half;
-        let t = clenshaw(&p.coeffs, x);
-        let dt_dr = clenshaw(&p.deriv, x) * p.inv_half;
+        let (t, dt_dr) = self.with_piece(r, |p, x| (clenshaw(&p.coeffs, x), clenshaw(&p.deriv, x) * p.inv_half));
         (self.t_det + t, 1.0 / dt_dr)
     }
 

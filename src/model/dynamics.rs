@@ -328,7 +328,7 @@ impl Model {
             0 | 2 => {
                 let b = blast.centre(d);
                 let (t_in, t_out) = blast.front_window(d, radius, &b);
-                t - if index % EVENTS_PER_SPHERE == 0 { t_in } else { t_out }
+                t - if index.is_multiple_of(EVENTS_PER_SPHERE) { t_in } else { t_out }
             }
             1 => if blast.wind_model != WindModel::None { t - blast.arrival.at(d) } else { f64::NAN },
             _ => {

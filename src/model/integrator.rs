@@ -86,6 +86,20 @@ pub struct Stepper<const N: usize, M> {
     pub stats: Stats,
 }
 
+/// y + h sum_{j < s} A[s][j] k_j: the argument of stage s (s = 12: the new solution).
+#[inline]
+fn stage_state<const N: usize>(y: &[f64; N], h: f64, k: &[[f64; N]; STAGES_EXT], s: usize) -> [f64; N] {
+    let mut ys = [0.0; N];
+    for i in 0..N {
+        let mut acc = 0.0;
+        for j in 0..s {
+            acc += A[s][j] * k[j][i];
+        }
+        ys[i] = y[i] + h * acc;
+    }
+    ys
+}
+
 #[inline]
 fn sign_pos(v: f64) -> bool {
     v >= 0.0
@@ -252,30 +266,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
 
     fn stages<S: System<N, Mode = M>>(&mut self, sys: &S, h: f64, k: &mut [[f64; N]; STAGES_EXT], mode: &M, frozen: bool) -> [f64; N] {
         let t = self.t1;
-        let y = &self.y1;
-        let mut ys = [0.0; N];
         for s in 1..STAGES {
-            for i in 0..N {
-                let mut acc = 0.0;
-                for j in 0..s {
-                    acc += A[s][j] * k[j][i];
-                }
-                ys[i] = y[i] + h * acc;
-            }
+            let ys = stage_state(&self.y1, h, k, s);
             let ts = t + C[s] * h;
             let m = if frozen { *mode } else { sys.mode_at(ts, &ys) };
             sys.rhs(ts, &ys, &m, &mut k[s]);
         }
         self.stats.rhs_evaluations += (STAGES - 1) as u64;
-        let mut y_new = [0.0; N];
-        for i in 0..N {
-            let mut acc = 0.0;
-            for j in 0..STAGES {
-                acc += A[12][j] * k[j][i];
-            }
-            y_new[i] = y[i] + h * acc;
-        }
-        y_new
+        // Row 12 of A holds the weights of the 8th-order solution.
+        stage_state(&self.y1, h, k, 12)
     }
 
     fn first_stage<S: System<N, Mode = M>>(&mut self, sys: &S, k0: &mut [f64; N]) {
@@ -291,15 +290,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn build_dense<S: System<N, Mode = M>>(&mut self, sys: &S, h: f64, y_new: &[f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: &M) {
         let t = self.t1;
         let y = self.y1;
-        let mut ys = [0.0; N];
         for s in 13..STAGES_EXT {
-            for i in 0..N {
-                let mut acc = 0.0;
-                for j in 0..s {
-                    acc += A[s][j] * k[j][i];
-                }
-                ys[i] = y[i] + h * acc;
-            }
+            let ys = stage_state(&y, h, k, s);
             sys.rhs(t + C[s] * h, &ys, mode, &mut k[s]);
         }
         self.stats.rhs_evaluations += 3;
@@ -369,7 +361,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 h = remaining;
                 lands = true;
             }
-            if !(h > 16.0 * f64::EPSILON * t.abs().max(1e-300)) || h <= 0.0 {
+            if h.is_nan() || h <= 16.0 * f64::EPSILON * t.abs().max(1e-300) {
                 return Err(StepError::StepTooSmall { t, h });
             }
             let y_new = self.stages(sys, h, &mut k, &mode, true);
@@ -420,6 +412,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
         let ne = sys.num_events();
         let mut g_new = [f64::NAN; MAX_EVENTS];

@@ -1,6 +1,9 @@
 //! The physics of QuadBlast, free of FMI: blast environment, loads on spheres,
 //! the five-sphere vehicle, its equations of motion and the integrator.
 
+// Several arrays indexed in step (spheres, stages, state components) read best as loops over an index.
+#![allow(clippy::needless_range_loop)]
+
 pub mod blast;
 pub mod codec;
 pub mod dynamics;

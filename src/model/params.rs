@@ -176,8 +176,8 @@ enum Range {
     Finite,
     /// (0, max]
     PositiveUpTo(f64),
-    /// [lo, hi]
-    Closed(f64, f64),
+    /// [lo, hi], with its text
+    Closed(f64, f64, &'static str),
 }
 
 impl Range {
@@ -191,7 +191,7 @@ impl Range {
             Range::Negative => v < 0.0,
             Range::Finite => true,
             Range::PositiveUpTo(max) => v > 0.0 && v <= max,
-            Range::Closed(lo, hi) => v >= lo && v <= hi,
+            Range::Closed(lo, hi, _) => v >= lo && v <= hi,
         }
     }
 
@@ -202,9 +202,7 @@ impl Range {
             Range::Negative => "< 0 (finite)",
             Range::Finite => "any finite value",
             Range::PositiveUpTo(_) => "(0, 1e7] kg",
-            Range::Closed(lo, _) if lo == 1e-14 => "[1e-14, 1e-3]",
-            Range::Closed(lo, _) if lo == 1e-8 => "[1e-8, 1e-2] s",
-            Range::Closed(..) => "a closed interval",
+            Range::Closed(_, _, text) => text,
         }
     }
 }
@@ -250,9 +248,9 @@ impl Parameters {
             ("initial_p", self.initial_p, Finite),
             ("initial_q", self.initial_q, Finite),
             ("initial_r", self.initial_r, Finite),
-            ("solver_tolerance", self.solver_tolerance, Closed(1e-14, 1e-3)),
+            ("solver_tolerance", self.solver_tolerance, Closed(1e-14, 1e-3, "[1e-14, 1e-3]")),
             ("solver_max_step", self.solver_max_step, Positive),
-            ("solver_step", self.solver_step, Closed(1e-8, 1e-2)),
+            ("solver_step", self.solver_step, Closed(1e-8, 1e-2, "[1e-8, 1e-2] s")),
         ]
     }
 
@@ -290,7 +288,8 @@ mod tests {
 
     #[test]
     fn each_bad_value_is_named() {
-        let cases: &[(&str, fn(&mut Parameters), &str)] = &[
+        type Case = (&'static str, fn(&mut Parameters), &'static str);
+        let cases: &[Case] = &[
             ("charge_mass", |p| p.charge_mass = 0.0, "(0, 1e7] kg"),
             ("charge_mass", |p| p.charge_mass = 2e7, "(0, 1e7] kg"),
             ("body_radius", |p| p.body_radius = -0.1, "> 0 (finite)"),

@@ -111,12 +111,7 @@ impl System<N> for Flight<'_> {
         self.model.switch(mode, index, direction);
     }
     fn project(&self, y: &mut State) {
-        let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
-        if n > 0.0 && n.is_finite() {
-            for v in &mut y[6..10] {
-                *v /= n;
-            }
-        }
+        normalize_quaternion(y);
     }
 }
 
@@ -279,7 +274,16 @@ impl Simulation {
             Some(stop) => (target.min(stop), stop),
             None => (target, target),
         };
+        let mut budget = MAX_STEPS_PER_ADVANCE;
         while self.stepper.t1 < integrate_to {
+            if budget == 0 {
+                self.failed = true;
+                return Err(ModelError::BadStep(format!(
+                    "{MAX_STEPS_PER_ADVANCE} internal steps did not reach t = {target} s from t = {} s (solver_max_step = {} s, solver_step = {} s): use shorter communication steps or larger solver steps",
+                    self.time, self.params.solver_max_step, self.params.solver_step
+                )));
+            }
+            budget -= 1;
             // Peaks over the rest of the step we leave behind.
             if self.stepper.t1 > self.peak_until {
                 self.update_peaks(self.stepper.t1);
@@ -571,6 +575,10 @@ impl Simulation {
         })
     }
 }
+
+/// Internal steps one call of `advance` may take (a few seconds of CPU): a host's
+/// communication step that would need more is refused instead of hanging the host.
+pub const MAX_STEPS_PER_ADVANCE: u32 = 2_000_000;
 
 const STATE_MAGIC: &[u8; 8] = b"QBLSTATE";
 const STATE_VERSION: u32 = 1;

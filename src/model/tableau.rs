@@ -3,6 +3,7 @@
 //! 2nd ed., Springer 1993, section II.10). Stages 0..11 make the step, stage 12 is
 //! f at the new point, stages 13..15 are the extra stages of the dense output.
 //! `tests` checks the row sums and the order of the result.
+#![allow(clippy::excessive_precision)] // the coefficients as published
 
 pub const STAGES: usize = 12;
 pub const STAGES_EXT: usize = 16;
