@@ -8,4 +8,5 @@
 
 pub mod fmu;
 pub mod model;
+pub mod readme;
 pub mod variables;

@@ -1,0 +1,547 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadBlast" guid="{d62fa5c4-ee92-9046-a9d5-5ed38d74caaa}" description="Quadrotor UAV hit by an explosive blast: diffractive loads on a five-sphere vehicle and its rigid-body motion, after Kakavitsas, Willis, Maity, Wolek, &quot;Fast Estimation of the Diffractive Loads on a Quadrotor UAV Following an Explosive Blast&quot;, Aerospace 2026, 13(7), 646" version="0.1.0" license="MIT" generationTool="QuadBlast 0.1.0 (fmu-build)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6" offset="0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="kPa" factor="0.001" offset="0"/>
+    </Unit>
+    <Unit name="m/kg^(1/3)"/>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="BlastModel" description="Law for the peak overpressure and the positive-phase duration of the blast wave">
+      <Enumeration>
+        <Item name="Sadovskiy" value="1" description="Sadovskiy&apos;s empirical law from charge mass and distance (paper eqs. 2-3)"/>
+        <Item name="Constant" value="2" description="Peak overpressure and duration given directly (constant_peak_overpressure, constant_duration)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="WaveGeometry" description="Shape of the blast wave front over each sphere">
+      <Enumeration>
+        <Item name="Planar" value="1" description="Planar convected wave at the overpressure, duration and front speed of the sphere&apos;s centre (closed form)"/>
+        <Item name="Spherical" value="2" description="Each surface point at its own distance from the charge (quadrature split at the front)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="WindModel" description="Blast wind behind the front (Dewey&apos;s fits, paper eqs. 4, 7, 8)">
+      <Enumeration>
+        <Item name="None" value="1" description="No blast wind"/>
+        <Item name="Dewey" value="2" description="Dewey&apos;s wind without the exp(-T) decay factor (paper eq. 4)"/>
+        <Item name="DeweyDecayed" value="3" description="Dewey&apos;s wind with the exp(-T) decay factor (paper eqs. 7-8)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SolverKind" description="Internal integration method">
+      <Enumeration>
+        <Item name="Adaptive" value="1" description="Error-controlled Dormand-Prince 8(5,3) with dense output and event location"/>
+        <Item name="FixedStep" value="2" description="The same 8th-order formula at the fixed step solver_step, no error control (real-time hosts)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: instantiation, initialization, termination, reset, FMU state get/set/serialize"/>
+    <Category name="logStatusWarning" description="Warnings, e.g. a scenario outside the validity ranges of the fitted blast laws (reported once per instance)"/>
+    <Category name="logStatusDiscard" description="Requests answered with fmi2Discard (status queries QuadBlast does not provide); always logged"/>
+    <Category name="logStatusError" description="Errors: illegal call sequences, invalid arguments, refused parameters, failed steps; always logged"/>
+    <Category name="logStatusFatal" description="Internal errors (a caught panic): the instance cannot be used any more; always logged"/>
+    <Category name="logAll" description="All categories above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.09" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="thrust_1" valueReference="1" description="Thrust command of rotor 1 (front-right), acting along -z body (up); clamped to [0, max_thrust]" causality="input" variability="continuous">
+      <Real unit="N" start="4.905"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="thrust_2" valueReference="2" description="Thrust command of rotor 2 (rear-left), acting along -z body (up); clamped to [0, max_thrust]" causality="input" variability="continuous">
+      <Real unit="N" start="4.905"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="thrust_3" valueReference="3" description="Thrust command of rotor 3 (front-left), acting along -z body (up); clamped to [0, max_thrust]" causality="input" variability="continuous">
+      <Real unit="N" start="4.905"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="thrust_4" valueReference="4" description="Thrust command of rotor 4 (rear-right), acting along -z body (up); clamped to [0, max_thrust]" causality="input" variability="continuous">
+      <Real unit="N" start="4.905"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="x" valueReference="100" description="Position of the centre of mass G, inertial North-East-Down frame, x (north)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="y" valueReference="101" description="Position of the centre of mass G, inertial North-East-Down frame, y (east)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="z" valueReference="102" description="Position of the centre of mass G, inertial North-East-Down frame, z (down: negative is above the origin)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="vx" valueReference="103" description="Velocity of G in the inertial frame, x (north)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="vy" valueReference="104" description="Velocity of G in the inertial frame, y (east)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="vz" valueReference="105" description="Velocity of G in the inertial frame, z (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="roll" valueReference="106" description="Roll angle of the 3-2-1 (yaw-pitch-roll) Euler sequence of the body attitude, rotation about body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="pitch" valueReference="107" description="Pitch angle of the 3-2-1 Euler sequence of the body attitude, rotation about the intermediate y axis (positive nose up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="yaw" valueReference="108" description="Yaw (heading) angle of the 3-2-1 Euler sequence of the body attitude, rotation about inertial z (positive from north towards east)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="p" valueReference="109" description="Angular velocity of the body about body x (roll rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="q" valueReference="110" description="Angular velocity of the body about body y (pitch rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="r" valueReference="111" description="Angular velocity of the body about body z (yaw rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="qw" valueReference="112" description="Scalar part of the unit quaternion (Hamilton) of the body-to-inertial rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="qx" valueReference="113" description="x component of the unit quaternion (Hamilton) of the body-to-inertial rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="qy" valueReference="114" description="y component of the unit quaternion (Hamilton) of the body-to-inertial rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="qz" valueReference="115" description="z component of the unit quaternion (Hamilton) of the body-to-inertial rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="blast_force_x" valueReference="116" description="Diffractive blast force summed over all five spheres, inertial x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="blast_force_y" valueReference="117" description="Diffractive blast force summed over all five spheres, inertial y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="blast_force_z" valueReference="118" description="Diffractive blast force summed over all five spheres, inertial z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="blast_moment_x" valueReference="119" description="Moment of the diffractive blast forces about G, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="blast_moment_y" valueReference="120" description="Moment of the diffractive blast forces about G, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="blast_moment_z" valueReference="121" description="Moment of the diffractive blast forces about G, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="drag_force_x" valueReference="122" description="Drag force of the air flow relative to the spheres (blast wind included), summed over all spheres, inertial x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="drag_force_y" valueReference="123" description="Drag force of the air flow relative to the spheres (blast wind included), summed over all spheres, inertial y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="drag_force_z" valueReference="124" description="Drag force of the air flow relative to the spheres (blast wind included), summed over all spheres, inertial z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="drag_moment_x" valueReference="125" description="Moment of the drag forces about G, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="drag_moment_y" valueReference="126" description="Moment of the drag forces about G, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="drag_moment_z" valueReference="127" description="Moment of the drag forces about G, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="blast_impulse_x" valueReference="128" description="Time integral of the total diffractive blast force since the start time, inertial x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="blast_impulse_y" valueReference="129" description="Time integral of the total diffractive blast force since the start time, inertial y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="blast_impulse_z" valueReference="130" description="Time integral of the total diffractive blast force since the start time, inertial z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="peak_blast_force" valueReference="131" description="Running maximum since the start time of the magnitude of the total diffractive blast force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="peak_blast_moment" valueReference="132" description="Running maximum since the start time of the magnitude of the blast moment about G" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="overpressure" valueReference="133" description="Free-field overpressure (Friedlander waveform) at the current position of G; 0 before the front arrives, negative in the suction phase" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="kPa"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="wind_x" valueReference="134" description="Free-field blast wind velocity at G (along the ray away from the charge), inertial x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="wind_y" valueReference="135" description="Free-field blast wind velocity at G (along the ray away from the charge), inertial y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="wind_z" valueReference="136" description="Free-field blast wind velocity at G (along the ray away from the charge), inertial z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="blast_enabled" valueReference="3000" description="Whether the blast acts at all; false removes the blast loads and the blast wind (thrust, gravity and drag in still air remain)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="charge_mass" valueReference="1000" description="Charge mass W in kg of TNT equivalent" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10" max="10000000"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="blast_x" valueReference="1001" description="Charge position, inertial x (north)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="blast_y" valueReference="1002" description="Charge position, inertial y (east)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="blast_z" valueReference="1003" description="Charge position, inertial z (down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="detonation_time" valueReference="1004" description="Simulation time t_det of the detonation; any time is allowed (the blast may hit a vehicle that has flown for minutes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="blast_model" valueReference="4000" description="Law for the peak overpressure Ps and positive-phase duration tau: Sadovskiy (from W and distance) or Constant" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="BlastModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="overpressure_scale" valueReference="1005" description="Factor k_P on Sadovskiy&apos;s peak overpressure (e.g. 2 for a reflection from the ground)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="duration_coefficient" valueReference="1006" description="Factor k_tau in Sadovskiy&apos;s positive-phase duration tau = k_tau W^(1/6) sqrt(d) ms (W in kg, d in m)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="constant_peak_overpressure" valueReference="1007" description="Peak overpressure Ps of the Constant blast model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="kPa" start="125000" min="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="constant_duration" valueReference="1008" description="Positive-phase duration tau of the Constant blast model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" start="0.006"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="front_speed_coefficient" valueReference="1009" description="a_c in the front speed c(x) = a_c x^b_c + c_inf (x in m, the distance from the charge); 0 gives the constant speed c_inf" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="1943" min="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="front_speed_exponent" valueReference="1010" description="Exponent b_c in the front speed c(x) = a_c x^b_c + c_inf; must be negative" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="-1.397"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="sound_speed" valueReference="1011" description="c_inf: the front speed far from the charge and the sound speed of the scaled time in the wind law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="343"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="wave_geometry" valueReference="4001" description="Shape of the wave front over each sphere: Planar (closed form, default) or Spherical" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="WaveGeometry" start="1"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="wind_model" valueReference="4002" description="Blast wind behind the front: None, Dewey (eq. 4) or DeweyDecayed (eqs. 7-8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="WindModel" start="3"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="body_radius" valueReference="1012" description="Radius R_b of the body sphere, centred at G" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="motor_radius" valueReference="1013" description="Radius R_m of each of the four motor spheres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="arm_length" valueReference="1014" description="Arm length L from the body sphere&apos;s surface to a motor centre (motor centres lie R_b + L from G)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.15" min="0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="body_mass" valueReference="1015" description="Mass m_b of the body sphere" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="motor_mass" valueReference="1016" description="Mass m_m of each motor (a point mass at the motor centre for the inertia)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="arm_mass" valueReference="1017" description="Mass m_a of each arm (a thin rod from the body surface to the motor centre)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="yaw_moment_coefficient" valueReference="1018" description="k_yaw: yaw reaction moment k_yaw (T_1 + T_2 - T_3 - T_4) about body z (rotors 1 and 2 turn counter-clockwise seen from above)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="max_thrust" valueReference="1019" description="Upper limit T_max of each thrust command" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="100" min="0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="air_density" valueReference="1020" description="Air density rho of the drag force; 0 removes all drag" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.225" min="0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="body_drag_coefficient" valueReference="1021" description="Drag coefficient C_D of the body sphere" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.47" min="0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="motor_drag_coefficient" valueReference="1022" description="Drag coefficient C_D of each motor sphere" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.47" min="0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="gravity" valueReference="1023" description="Gravitational acceleration g, along inertial +z (down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="initial_x" valueReference="1024" description="Initial position of G, inertial x (north)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="initial_y" valueReference="1025" description="Initial position of G, inertial y (east)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="initial_z" valueReference="1026" description="Initial position of G, inertial z (down); the default puts the vehicle 5 m from the charge, above and to the side of it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-4.330127018922193"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="initial_vx" valueReference="1027" description="Initial velocity of G, inertial x (north)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="initial_vy" valueReference="1028" description="Initial velocity of G, inertial y (east)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="initial_vz" valueReference="1029" description="Initial velocity of G, inertial z (down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="initial_roll" valueReference="1030" description="Initial roll angle of the 3-2-1 Euler sequence" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="initial_pitch" valueReference="1031" description="Initial pitch angle of the 3-2-1 Euler sequence" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="initial_yaw" valueReference="1032" description="Initial yaw angle of the 3-2-1 Euler sequence" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="initial_p" valueReference="1033" description="Initial angular velocity about body x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="initial_q" valueReference="1034" description="Initial angular velocity about body y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="initial_r" valueReference="1035" description="Initial angular velocity about body z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="solver" valueReference="4003" description="Internal integrator: Adaptive (error-controlled, default) or FixedStep (step solver_step)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverKind" start="1"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="solver_tolerance" valueReference="1036" description="Relative tolerance of the Adaptive solver; a tolerance defined in fmi2SetupExperiment overrides it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-10" min="1e-14" max="0.001"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="solver_max_step" valueReference="1037" description="Largest internal step of the Adaptive solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="solver_step" valueReference="1038" description="Internal step of the FixedStep solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1e-5" min="1e-8" max="0.01"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="mass" valueReference="2000" description="Total mass m = m_b + 4 m_m + 4 m_a" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="inertia_xx" valueReference="2001" description="Moment of inertia about body x (the body axes are principal axes)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="inertia_yy" valueReference="2002" description="Moment of inertia about body y" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="inertia_zz" valueReference="2003" description="Moment of inertia about body z" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="standoff" valueReference="2004" description="Initial distance from G to the charge" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="scaled_distance" valueReference="2005" description="Scaled distance S = standoff / W^(1/3) (Hopkinson-Cranz)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/kg^(1/3)"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="arrival_time" valueReference="2006" description="Absolute time at which the free-field front reaches G&apos;s initial position (detonation_time included)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

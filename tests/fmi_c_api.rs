@@ -1,0 +1,1117 @@
+//! The exported FMI 2.0 functions, called directly through the rlib (the same code as
+//! in the shared library): state machine, argument errors, logging, FMU states and
+//! their serialized form, reset, several instances.
+//!
+//! The tests marked "needs the model" drive a running simulation.
+
+use fmi_sys::fmi2::*;
+use quadblast::fmu::ffi::*;
+use quadblast::fmu::instance::{Func, Status};
+use quadblast::variables;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr;
+use std::sync::Mutex;
+
+const OK: fmi2Status = fmi2Status_fmi2OK;
+const WARNING: fmi2Status = fmi2Status_fmi2Warning;
+const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+const ERROR: fmi2Status = fmi2Status_fmi2Error;
+const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
+
+// Value references (see src/variables.rs).
+const THRUST: [u32; 4] = [1, 2, 3, 4];
+const X: u32 = 100;
+const Z: u32 = 102;
+const P: u32 = 109;
+const PEAK_FORCE: u32 = 131;
+const CHARGE_MASS: u32 = 1000;
+const DETONATION_TIME: u32 = 1004;
+const BODY_RADIUS: u32 = 1012;
+const INITIAL_Y: u32 = 1025;
+const INITIAL_Z: u32 = 1026;
+const INITIAL_VZ: u32 = 1029;
+const MASS: u32 = 2000;
+const INERTIA_XX: u32 = 2001;
+const BLAST_ENABLED: u32 = 3000;
+const BLAST_MODEL: u32 = 4000;
+const WIND_MODEL: u32 = 4002;
+
+fn outputs() -> Vec<u32> {
+    (100..=136).collect()
+}
+
+// ---------------------------------------------------------------------------------------
+// A host: the logger callback records every message.
+// ---------------------------------------------------------------------------------------
+
+#[derive(Debug, Clone)]
+struct Entry {
+    instance: String,
+    status: fmi2Status,
+    category: String,
+    /// As received (the format string, with % and # doubled).
+    raw: String,
+}
+
+impl Entry {
+    /// The text as a printf-like logger shows it.
+    fn text(&self) -> String {
+        self.raw.replace("%%", "%").replace("##", "#")
+    }
+}
+
+#[derive(Default)]
+struct Host {
+    log: Mutex<Vec<Entry>>,
+}
+
+unsafe extern "C" fn capture(
+    env: fmi2ComponentEnvironment,
+    instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    let s = |p: *const c_char| {
+        assert!(!p.is_null(), "the FMU passed a NULL string to the logger");
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    };
+    assert!(!env.is_null(), "componentEnvironment not passed through");
+    let host = unsafe { &*(env as *const Host) };
+    host.log.lock().unwrap().push(Entry {
+        instance: s(instance),
+        status,
+        category: s(category),
+        raw: s(message),
+    });
+}
+
+type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+type Variadic =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+
+/// The FMU calls the logger with the five fixed arguments only (the message is the
+/// format string), so a non-variadic callee receives exactly what was passed on the
+/// C ABIs this runs on.
+fn logger() -> fmi2CallbackLogger {
+    Some(unsafe { std::mem::transmute::<Fixed, Variadic>(capture) })
+}
+
+fn callbacks(host: &Host, with_logger: bool) -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: if with_logger { logger() } else { None },
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: host as *const Host as *mut c_void,
+    }
+}
+
+struct Fmu {
+    c: fmi2Component,
+    host: Box<Host>,
+}
+
+fn cstring(s: Option<&str>) -> Option<CString> {
+    s.map(|s| CString::new(s).unwrap())
+}
+
+fn opt_ptr(s: &Option<CString>) -> *const c_char {
+    s.as_ref().map_or(ptr::null(), |s| s.as_ptr())
+}
+
+/// fmi2Instantiate with the given arguments; the host's callback struct is dropped
+/// right after the call (the FMU must have copied it).
+fn instantiate_with(
+    name: Option<&str>,
+    fmu_type: fmi2Type,
+    guid: Option<&str>,
+    resources: Option<&str>,
+    with_logger: bool,
+    logging_on: bool,
+) -> (fmi2Component, Box<Host>) {
+    let host = Box::<Host>::default();
+    let (name, guid, resources) = (cstring(name), cstring(guid), cstring(resources));
+    let functions = Box::new(callbacks(&host, with_logger));
+    let c = unsafe {
+        fmi2Instantiate(
+            opt_ptr(&name),
+            fmu_type,
+            opt_ptr(&guid),
+            opt_ptr(&resources),
+            &*functions,
+            0,
+            i32::from(logging_on),
+        )
+    };
+    drop(functions);
+    drop((name, guid, resources));
+    (c, host)
+}
+
+impl Fmu {
+    fn new(name: &str) -> Fmu {
+        Fmu::with_logging(name, true)
+    }
+
+    fn with_logging(name: &str, logging_on: bool) -> Fmu {
+        let (c, host) = instantiate_with(
+            Some(name),
+            fmi2Type_fmi2CoSimulation,
+            Some(&variables::guid()),
+            Some("file:///tmp/QuadBlast/resources"),
+            true,
+            logging_on,
+        );
+        assert!(!c.is_null(), "instantiate failed: {:?}", host.log.lock().unwrap());
+        Fmu { c, host }
+    }
+
+    fn log(&self) -> Vec<Entry> {
+        self.host.log.lock().unwrap().clone()
+    }
+
+    fn clear_log(&self) {
+        self.host.log.lock().unwrap().clear();
+    }
+
+    fn last(&self) -> Entry {
+        self.log().last().cloned().expect("a log message")
+    }
+
+    /// The last message is an error mentioning every needle.
+    #[track_caller]
+    fn assert_error(&self, needles: &[&str]) {
+        let e = self.last();
+        assert_eq!(e.status, ERROR, "{e:?}");
+        assert_eq!(e.category, "logStatusError", "{e:?}");
+        for n in needles {
+            assert!(e.text().contains(n), "{:?} does not contain {n:?}", e.text());
+        }
+    }
+
+    fn setup(&self, stop: Option<f64>) -> fmi2Status {
+        unsafe { fmi2SetupExperiment(self.c, 0, 0.0, 0.0, i32::from(stop.is_some()), stop.unwrap_or(0.0)) }
+    }
+    fn enter(&self) -> fmi2Status {
+        unsafe { fmi2EnterInitializationMode(self.c) }
+    }
+    fn exit(&self) -> fmi2Status {
+        unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+    /// Setup (stop 0.09 s), enter and exit initialization.
+    fn init(&self) {
+        assert_eq!(self.setup(Some(0.09)), OK);
+        assert_eq!(self.enter(), OK);
+        assert_eq!(self.exit(), OK, "{:?}", self.log());
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+    fn get_real(&self, vr: &[u32]) -> (fmi2Status, Vec<f64>) {
+        let mut v = vec![f64::NAN; vr.len()];
+        let s = unsafe { fmi2GetReal(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    fn real(&self, vr: u32) -> f64 {
+        let (s, v) = self.get_real(&[vr]);
+        assert_eq!(s, OK, "{:?}", self.log().last());
+        v[0]
+    }
+    fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
+        unsafe { fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    fn get_int(&self, vr: &[u32]) -> (fmi2Status, Vec<i32>) {
+        let mut v = vec![-99; vr.len()];
+        let s = unsafe { fmi2GetInteger(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    fn set_int(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+        unsafe { fmi2SetInteger(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    fn get_bool(&self, vr: &[u32]) -> (fmi2Status, Vec<i32>) {
+        let mut v = vec![-99; vr.len()];
+        let s = unsafe { fmi2GetBoolean(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    fn set_bool(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+        unsafe { fmi2SetBoolean(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    fn get_state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK, "{:?}", self.log().last());
+        assert!(!s.is_null());
+        s
+    }
+    fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        unsafe { fmi2SetFMUstate(self.c, s) }
+    }
+    fn free_state(&self, mut s: fmi2FMUstate) {
+        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
+        assert!(s.is_null());
+    }
+    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0usize;
+        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) }, OK, "{:?}", self.log().last());
+        let mut bytes = vec![0u8; size];
+        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), size) }, OK);
+        bytes
+    }
+    fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        let status = unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
+        (status, s)
+    }
+    fn last_successful_time(&self) -> f64 {
+        let mut t = f64::NAN;
+        assert_eq!(unsafe { fmi2GetRealStatus(self.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, OK);
+        t
+    }
+    /// The outputs as bits, for bit-exact comparisons.
+    fn output_bits(&self) -> Vec<u64> {
+        let (s, v) = self.get_real(&outputs());
+        assert_eq!(s, OK);
+        v.iter().map(|x| x.to_bits()).collect()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Without a running simulation
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn platform_and_version() {
+    unsafe {
+        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+        assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
+    }
+}
+
+#[test]
+fn instantiate_checks_its_arguments() {
+    let guid = variables::guid();
+    let cs = fmi2Type_fmi2CoSimulation;
+
+    let (c, host) = instantiate_with(Some("a"), cs, Some("{00000000-0000-0000-0000-000000000000}"), None, true, false);
+    assert!(c.is_null());
+    let log = host.log.lock().unwrap().clone();
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert_eq!(log[0].status, ERROR);
+    assert_eq!(log[0].category, "logStatusError");
+    assert_eq!(log[0].instance, "a");
+    assert!(log[0].text().contains("fmuGUID") && log[0].text().contains(&guid), "{log:?}");
+
+    let (c, host) = instantiate_with(Some("a"), cs, None, None, true, false);
+    assert!(c.is_null());
+    assert!(host.log.lock().unwrap()[0].text().contains("fmuGUID is NULL"));
+
+    let (c, host) = instantiate_with(Some("me"), fmi2Type_fmi2ModelExchange, Some(&guid), None, true, true);
+    assert!(c.is_null());
+    assert!(host.log.lock().unwrap()[0].text().contains("Co-Simulation"));
+
+    let (c, host) = instantiate_with(None, cs, Some(&guid), None, true, true);
+    assert!(c.is_null());
+    let log = host.log.lock().unwrap().clone();
+    assert!(log[0].text().contains("instanceName is NULL"), "{log:?}");
+
+    let (c, host) = instantiate_with(Some(""), cs, Some(&guid), None, true, true);
+    assert!(c.is_null());
+    assert!(host.log.lock().unwrap()[0].text().contains("instanceName is empty"));
+
+    // No callback struct: NULL, and no crash.
+    let name = CString::new("x").unwrap();
+    let g = CString::new(guid.clone()).unwrap();
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), cs, g.as_ptr(), ptr::null(), ptr::null(), 0, 1) };
+    assert!(c.is_null());
+
+    // A NULL logger is accepted (nothing is logged), and refusals still do not crash.
+    let (c, _host) = instantiate_with(Some("quiet"), cs, Some(&guid), None, false, true);
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(fmi2DoStep(c, 0.0, 1.0, 0), ERROR);
+        fmi2FreeInstance(c);
+    }
+    let (c, _host) = instantiate_with(Some("quiet"), cs, Some("wrong"), None, false, true);
+    assert!(c.is_null());
+
+    // Any resource location form, or none.
+    for r in [
+        Some("file:///tmp/QuadBlast/resources"),
+        Some("file:/tmp/QuadBlast/resources/"),
+        Some("file:////server/share/QuadBlast/resources"),
+        Some("file:///C:/Program%20Files/Quad%20Blast/resources"),
+        Some("file://localhost/tmp/x"),
+        Some("not a uri at all"),
+        Some(""),
+        None,
+    ] {
+        let (c, host) = instantiate_with(Some("r"), cs, Some(&guid), r, true, true);
+        assert!(!c.is_null(), "{r:?}: {:?}", host.log.lock().unwrap());
+        unsafe { fmi2FreeInstance(c) };
+    }
+
+    unsafe { fmi2FreeInstance(ptr::null_mut()) };
+}
+
+#[test]
+fn null_component_is_an_error_everywhere() {
+    let n: fmi2Component = ptr::null_mut();
+    let mut x = 0.0;
+    let mut i = 0;
+    let mut st: fmi2FMUstate = ptr::null_mut();
+    let mut size = 0usize;
+    let vr = [X];
+    unsafe {
+        assert_eq!(fmi2SetDebugLogging(n, 1, 0, ptr::null()), ERROR);
+        assert_eq!(fmi2SetupExperiment(n, 0, 0.0, 0.0, 0, 0.0), ERROR);
+        assert_eq!(fmi2EnterInitializationMode(n), ERROR);
+        assert_eq!(fmi2ExitInitializationMode(n), ERROR);
+        assert_eq!(fmi2Terminate(n), ERROR);
+        assert_eq!(fmi2Reset(n), ERROR);
+        assert_eq!(fmi2GetReal(n, vr.as_ptr(), 1, &mut x), ERROR);
+        assert_eq!(fmi2GetInteger(n, vr.as_ptr(), 1, &mut i), ERROR);
+        assert_eq!(fmi2GetBoolean(n, vr.as_ptr(), 1, &mut i), ERROR);
+        assert_eq!(fmi2GetString(n, vr.as_ptr(), 1, ptr::null_mut()), ERROR);
+        assert_eq!(fmi2SetReal(n, vr.as_ptr(), 1, &x), ERROR);
+        assert_eq!(fmi2SetInteger(n, vr.as_ptr(), 1, &i), ERROR);
+        assert_eq!(fmi2SetBoolean(n, vr.as_ptr(), 1, &i), ERROR);
+        assert_eq!(fmi2SetString(n, vr.as_ptr(), 1, ptr::null()), ERROR);
+        assert_eq!(fmi2GetFMUstate(n, &mut st), ERROR);
+        assert_eq!(fmi2SetFMUstate(n, st), ERROR);
+        assert_eq!(fmi2FreeFMUstate(n, &mut st), ERROR);
+        assert_eq!(fmi2SerializedFMUstateSize(n, st, &mut size), ERROR);
+        assert_eq!(fmi2SerializeFMUstate(n, st, ptr::null_mut(), 0), ERROR);
+        assert_eq!(fmi2DeSerializeFMUstate(n, ptr::null(), 0, &mut st), ERROR);
+        assert_eq!(fmi2GetDirectionalDerivative(n, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut()), ERROR);
+        assert_eq!(fmi2SetRealInputDerivatives(n, ptr::null(), 0, ptr::null(), ptr::null()), ERROR);
+        assert_eq!(fmi2GetRealOutputDerivatives(n, ptr::null(), 0, ptr::null(), ptr::null_mut()), ERROR);
+        assert_eq!(fmi2DoStep(n, 0.0, 1e-3, 0), ERROR);
+        assert_eq!(fmi2CancelStep(n), ERROR);
+        let mut s = 0;
+        assert_eq!(fmi2GetStatus(n, fmi2StatusKind_fmi2DoStepStatus, &mut s), ERROR);
+        assert_eq!(fmi2GetRealStatus(n, fmi2StatusKind_fmi2LastSuccessfulTime, &mut x), ERROR);
+        assert_eq!(fmi2GetIntegerStatus(n, fmi2StatusKind_fmi2DoStepStatus, &mut i), ERROR);
+        assert_eq!(fmi2GetBooleanStatus(n, fmi2StatusKind_fmi2Terminated, &mut i), ERROR);
+        assert_eq!(fmi2GetStringStatus(n, fmi2StatusKind_fmi2PendingStatus, ptr::null_mut()), ERROR);
+        fmi2FreeInstance(n);
+    }
+    assert!(st.is_null());
+}
+
+#[test]
+fn a_pointer_that_is_not_an_instance_is_refused() {
+    // An FMU state passed as a component, and plain memory, are recognised.
+    let fmu = Fmu::new("a");
+    let state = fmu.get_state();
+    let mut junk = [0u64; 64];
+    unsafe {
+        assert_eq!(fmi2EnterInitializationMode(state), ERROR);
+        assert_eq!(fmi2EnterInitializationMode(junk.as_mut_ptr().cast()), ERROR);
+        fmi2FreeInstance(junk.as_mut_ptr().cast());
+    }
+    fmu.free_state(state);
+}
+
+#[test]
+fn state_machine_before_initialization() {
+    let fmu = Fmu::new("sm");
+    assert_eq!(fmu.step(0.0, 1e-3), ERROR);
+    fmu.assert_error(&["Illegal call sequence: fmi2DoStep is not allowed in state instantiated"]);
+    assert_eq!(fmu.get_real(&[X]).0, ERROR);
+    fmu.assert_error(&["Illegal call sequence", "fmi2GetReal"]);
+    assert_eq!(fmu.exit(), ERROR);
+    fmu.assert_error(&["Illegal call sequence", "fmi2ExitInitializationMode", "instantiated"]);
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, ERROR);
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, ERROR);
+
+    // fmi2SetupExperiment checks its arguments and may be repeated.
+    assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, f64::NAN, 0, 0.0) }, ERROR);
+    fmu.assert_error(&["startTime"]);
+    assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, 1.0, 1, 0.5) }, ERROR);
+    fmu.assert_error(&["stopTime"]);
+    assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 1, -1.0, 0.0, 0, 0.0) }, ERROR);
+    fmu.assert_error(&["tolerance"]);
+    assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 1, f64::INFINITY, 0.0, 0, 0.0) }, ERROR);
+    assert_eq!(fmu.setup(None), OK);
+    assert_eq!(fmu.setup(Some(0.09)), OK);
+
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.enter(), ERROR);
+    fmu.assert_error(&["fmi2EnterInitializationMode is not allowed in state initializationMode"]);
+    assert_eq!(fmu.setup(None), ERROR);
+    assert_eq!(fmu.step(0.0, 1e-3), ERROR);
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, ERROR);
+
+    // Reset from initialization mode returns to instantiated.
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    assert_eq!(fmu.get_real(&[CHARGE_MASS]).0, ERROR, "instantiated again");
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.real(CHARGE_MASS), 10.0);
+}
+
+#[test]
+fn get_and_set_before_initialization() {
+    let fmu = Fmu::new("gs");
+    assert_eq!(fmu.set_real(&[CHARGE_MASS, THRUST[1]], &[20.0, 3.0]), OK);
+    assert_eq!(fmu.enter(), OK);
+    let (s, v) = fmu.get_real(&[CHARGE_MASS, THRUST[1], THRUST[0], INITIAL_Z]);
+    assert_eq!(s, OK);
+    assert_eq!(v, vec![20.0, 3.0, 4.905, -4.330127018922193]);
+    // Parameters are settable in initialization mode too.
+    assert_eq!(fmu.set_real(&[CHARGE_MASS], &[25.0]), OK);
+    assert_eq!(fmu.real(CHARGE_MASS), 25.0);
+
+    // Booleans: nonzero is true, 1/0 come back.
+    assert_eq!(fmu.get_bool(&[BLAST_ENABLED]), (OK, vec![1]));
+    assert_eq!(fmu.set_bool(&[BLAST_ENABLED], &[0]), OK);
+    assert_eq!(fmu.get_bool(&[BLAST_ENABLED]), (OK, vec![0]));
+    assert_eq!(fmu.set_bool(&[BLAST_ENABLED], &[7]), OK);
+    assert_eq!(fmu.get_bool(&[BLAST_ENABLED]), (OK, vec![1]));
+
+    // Enumerations go through fmi2GetInteger / fmi2SetInteger.
+    assert_eq!(fmu.get_int(&[4000, 4001, 4002, 4003]), (OK, vec![1, 1, 3, 1]));
+    assert_eq!(fmu.set_int(&[WIND_MODEL], &[1]), OK);
+    assert_eq!(fmu.get_int(&[WIND_MODEL]), (OK, vec![1]));
+    for bad in [0, 4, -1, i32::MAX] {
+        assert_eq!(fmu.set_int(&[WIND_MODEL], &[bad]), ERROR);
+        fmu.assert_error(&["wind_model", "4002", &bad.to_string(), "WindModel"]);
+    }
+    assert_eq!(fmu.get_int(&[WIND_MODEL]), (OK, vec![1]), "unchanged");
+
+    // Unknown references and wrong types name the reference.
+    assert_eq!(fmu.get_real(&[9999]).0, ERROR);
+    fmu.assert_error(&["fmi2GetReal", "unknown value reference 9999"]);
+    assert_eq!(fmu.get_real(&[BLAST_ENABLED]).0, ERROR);
+    fmu.assert_error(&["3000", "Boolean", "blast_enabled", "fmi2GetBoolean"]);
+    assert_eq!(fmu.get_int(&[CHARGE_MASS]).0, ERROR);
+    fmu.assert_error(&["1000", "Real", "charge_mass"]);
+    assert_eq!(fmu.get_bool(&[BLAST_MODEL]).0, ERROR);
+    fmu.assert_error(&["4000", "blast_model", "fmi2GetInteger"]);
+    assert_eq!(fmu.set_real(&[BLAST_MODEL], &[1.0]), ERROR);
+    assert_eq!(fmu.set_int(&[u32::MAX], &[1]), ERROR);
+    fmu.assert_error(&["4294967295"]);
+
+    // Outputs and calculated parameters cannot be set.
+    assert_eq!(fmu.set_real(&[X], &[1.0]), ERROR);
+    fmu.assert_error(&["x (value reference 100) is an output"]);
+    assert_eq!(fmu.set_real(&[MASS], &[1.0]), ERROR);
+    fmu.assert_error(&["mass (value reference 2000) is a calculated parameter"]);
+
+    // Inputs must be finite.
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert_eq!(fmu.set_real(&[THRUST[2]], &[bad]), ERROR);
+        fmu.assert_error(&["thrust_3"]);
+    }
+    assert_eq!(fmu.real(THRUST[2]), 4.905);
+
+    // All or nothing.
+    assert_eq!(fmu.set_real(&[CHARGE_MASS, X], &[30.0, 1.0]), ERROR);
+    assert_eq!(fmu.real(CHARGE_MASS), 25.0);
+
+    // Strings: there are none.
+    let vr = [CHARGE_MASS];
+    let mut sv: [fmi2String; 1] = [ptr::null()];
+    assert_eq!(unsafe { fmi2GetString(fmu.c, vr.as_ptr(), 1, sv.as_mut_ptr()) }, ERROR);
+    fmu.assert_error(&["1000", "charge_mass", "String"]);
+    let cs = CString::new("x").unwrap();
+    let sv = [cs.as_ptr()];
+    assert_eq!(unsafe { fmi2SetString(fmu.c, [77u32].as_ptr(), 1, sv.as_ptr()) }, ERROR);
+    fmu.assert_error(&["unknown value reference 77", "no String variables"]);
+}
+
+#[test]
+fn nvr_zero_and_null_pointers() {
+    let fmu = Fmu::new("nvr");
+    assert_eq!(fmu.enter(), OK);
+    let c = fmu.c;
+    let (nv, nr, ni) = (ptr::null::<u32>(), ptr::null_mut::<f64>(), ptr::null_mut::<i32>());
+    unsafe {
+        // nvr = 0: OK whatever the pointers.
+        assert_eq!(fmi2GetReal(c, nv, 0, nr), OK);
+        assert_eq!(fmi2GetInteger(c, nv, 0, ni), OK);
+        assert_eq!(fmi2GetBoolean(c, nv, 0, ni), OK);
+        assert_eq!(fmi2GetString(c, nv, 0, ptr::null_mut()), OK);
+        assert_eq!(fmi2SetReal(c, nv, 0, nr), OK);
+        assert_eq!(fmi2SetInteger(c, nv, 0, ni), OK);
+        assert_eq!(fmi2SetBoolean(c, nv, 0, ni), OK);
+        assert_eq!(fmi2SetString(c, nv, 0, ptr::null()), OK);
+        // nvr > 0 with NULL arrays: fmi2Error with a message.
+        let vr = [CHARGE_MASS];
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(c, nv, 1, &mut x), ERROR);
+        fmu.assert_error(&["fmi2GetReal", "vr is NULL"]);
+        assert_eq!(fmi2GetReal(c, vr.as_ptr(), 1, nr), ERROR);
+        fmu.assert_error(&["fmi2GetReal", "value is NULL"]);
+        assert_eq!(fmi2SetReal(c, vr.as_ptr(), 1, nr), ERROR);
+        fmu.assert_error(&["fmi2SetReal", "value is NULL"]);
+        assert_eq!(fmi2SetInteger(c, nv, 3, ni), ERROR);
+        assert_eq!(fmi2GetBoolean(c, [BLAST_ENABLED].as_ptr(), 1, ni), ERROR);
+        assert_eq!(fmi2SetBoolean(c, nv, 1, ni), ERROR);
+        let mut t = 0.0;
+        assert_eq!(fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t), ERROR);
+    }
+}
+
+#[test]
+fn debug_logging_and_escaping() {
+    let fmu = Fmu::with_logging("quiet", false);
+    assert!(fmu.log().is_empty(), "nothing but errors with loggingOn = false");
+    assert_eq!(fmu.setup(None), OK);
+    assert!(fmu.log().is_empty());
+    // Errors are always logged.
+    assert_eq!(fmu.step(0.0, 1.0), ERROR);
+    assert_eq!(fmu.log().len(), 1);
+    fmu.clear_log();
+
+    // All categories on.
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 0, ptr::null()) }, OK);
+    assert_eq!(fmu.setup(None), OK);
+    let e = fmu.last();
+    assert_eq!((e.status, e.category.as_str(), e.instance.as_str()), (OK, "logEvents", "quiet"));
+    fmu.clear_log();
+
+    // Only logStatusWarning: events are not logged.
+    let names = [CString::new("logEvents").unwrap()];
+    let ptrs = [names[0].as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 0, 1, ptrs.as_ptr()) }, OK);
+    assert_eq!(fmu.setup(None), OK);
+    assert!(fmu.log().is_empty());
+    let all = [CString::new("logAll").unwrap()];
+    let ptrs = [all[0].as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 1, ptrs.as_ptr()) }, OK);
+    assert_eq!(fmu.setup(None), OK);
+    assert_eq!(fmu.last().category, "logEvents");
+
+    // An unknown category is refused; % and # in the message are escaped.
+    let bad = [CString::new("50% #r1# off").unwrap()];
+    let ptrs = [bad[0].as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 1, ptrs.as_ptr()) }, ERROR);
+    let e = fmu.last();
+    assert!(e.raw.contains("\"50%% ##r1## off\""), "{:?}", e.raw);
+    assert!(e.text().contains("\"50% #r1# off\""));
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 2, ptr::null()) }, ERROR);
+    fmu.assert_error(&["categories is NULL"]);
+    let ptrs = [names[0].as_ptr(), ptr::null()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 2, ptrs.as_ptr()) }, ERROR);
+    fmu.assert_error(&["categories[1] is NULL"]);
+
+    // No message has a % or # that is not doubled, and each has a category.
+    for e in fmu.log() {
+        assert!(!e.category.is_empty());
+        let single = e.raw.replace("%%", "").replace("##", "");
+        assert!(!single.contains('%') && !single.contains('#'), "{:?}", e.raw);
+    }
+}
+
+#[test]
+fn unsupported_functions_answer_error() {
+    let fmu = Fmu::new("u");
+    unsafe {
+        assert_eq!(fmi2SetRealInputDerivatives(fmu.c, [1u32].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr()), ERROR);
+        fmu.assert_error(&["fmi2SetRealInputDerivatives is not supported by QuadBlast"]);
+        assert_eq!(fmi2CancelStep(fmu.c), ERROR);
+        fmu.assert_error(&["fmi2CancelStep is not supported by QuadBlast"]);
+        assert_eq!(fmu.enter(), OK);
+        let mut out = [0.0];
+        assert_eq!(
+            fmi2GetDirectionalDerivative(fmu.c, [X].as_ptr(), 1, [1u32].as_ptr(), 1, [1.0].as_ptr(), out.as_mut_ptr()),
+            ERROR
+        );
+        fmu.assert_error(&["fmi2GetDirectionalDerivative is not supported by QuadBlast"]);
+        assert_eq!(fmi2GetRealOutputDerivatives(fmu.c, [X].as_ptr(), 1, [1].as_ptr(), out.as_mut_ptr()), ERROR);
+        fmu.assert_error(&["fmi2GetRealOutputDerivatives"]);
+    }
+}
+
+#[test]
+fn fmu_state_before_initialization() {
+    let fmu = Fmu::new("st");
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(fmu.c, ptr::null_mut()), ERROR);
+        fmu.assert_error(&["FMUstate is NULL"]);
+        assert_eq!(fmi2SetFMUstate(fmu.c, ptr::null_mut()), ERROR);
+        fmu.assert_error(&["FMUstate is NULL"]);
+        let mut junk = [0x5555_5555_5555_5555u64; 32];
+        assert_eq!(fmi2SetFMUstate(fmu.c, junk.as_mut_ptr().cast()), ERROR);
+        fmu.assert_error(&["not an FMU state of QuadBlast"]);
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(fmu.c, junk.as_mut_ptr().cast(), &mut size), ERROR);
+        // Freeing NULL is a no-op; a NULL pointer-to-state is an error.
+        let mut null: fmi2FMUstate = ptr::null_mut();
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut null), OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, ptr::null_mut()), ERROR);
+        let mut j: fmi2FMUstate = junk.as_mut_ptr().cast();
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut j), ERROR);
+        // A non-NULL *FMUstate that is not ours is not overwritten.
+        assert_eq!(fmi2GetFMUstate(fmu.c, &mut j), ERROR);
+        assert_eq!(junk[0], 0x5555_5555_5555_5555);
+    }
+
+    // Parameters and inputs are part of the state.
+    assert_eq!(fmu.set_real(&[CHARGE_MASS, THRUST[0]], &[77.0, 1.0]), OK);
+    let s = fmu.get_state();
+    assert_eq!(fmu.set_real(&[CHARGE_MASS, THRUST[0]], &[50.0, 2.0]), OK);
+    assert_eq!(fmu.set_state(s), OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.get_real(&[CHARGE_MASS, THRUST[0]]), (OK, vec![77.0, 1.0]));
+
+    // Restoring a state taken in instantiated returns there (from initializationMode).
+    assert_eq!(fmu.set_state(s), OK);
+    assert_eq!(fmu.get_real(&[CHARGE_MASS]).0, ERROR, "back in state instantiated");
+
+    // Overwriting an existing state keeps the pointer.
+    assert_eq!(fmu.set_real(&[CHARGE_MASS], &[5.0]), OK);
+    let mut same = s;
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut same) }, OK);
+    assert_eq!(same, s);
+
+    // A state is just data: another instance can use it.
+    let other = Fmu::new("other");
+    assert_eq!(other.set_state(s), OK);
+    assert_eq!(other.enter(), OK);
+    assert_eq!(other.real(CHARGE_MASS), 5.0);
+
+    fmu.free_state(s);
+}
+
+#[test]
+fn deserialize_refuses_bad_bytes() {
+    let fmu = Fmu::new("de");
+    let guid = variables::guid();
+    let mut out: fmi2FMUstate = ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fmu.c, ptr::null(), 10, &mut out), ERROR);
+        fmu.assert_error(&["serializedState is NULL"]);
+        assert_eq!(fmi2DeSerializeFMUstate(fmu.c, [0u8].as_ptr().cast(), 1, ptr::null_mut()), ERROR);
+    }
+    let header = |version: u32, guid: &str| {
+        let mut b = b"QBLASTFS".to_vec();
+        b.extend_from_slice(&version.to_le_bytes());
+        b.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        b.extend_from_slice(guid.as_bytes());
+        b
+    };
+    let cases: Vec<(Vec<u8>, &str)> = vec![
+        (vec![], "too few"),
+        (b"garbage garbage garbage".to_vec(), "magic"),
+        ((0..=255u8).cycle().take(4096).collect(), "magic"),
+        (header(2, &guid), "format version 2"),
+        (header(0, &guid), "format version 0"),
+        (header(1, "{other}"), "different FMU"),
+        (header(1, &guid), "truncated"),
+        ({
+            let mut b = header(1, &guid);
+            b.push(9);
+            b
+        }, "state code 9"),
+        ({
+            let mut b = header(1, &guid);
+            b.push(0);
+            b.extend_from_slice(&f64::NAN.to_le_bytes());
+            b
+        }, "thrust_1"),
+    ];
+    for (bytes, needle) in cases {
+        let (s, st) = fmu.deserialize(&bytes);
+        assert_eq!(s, ERROR, "{needle}");
+        assert!(st.is_null());
+        fmu.assert_error(&["fmi2DeSerializeFMUstate", needle]);
+    }
+}
+
+#[test]
+fn a_panic_becomes_fatal_not_an_abort() {
+    let fmu = Fmu::with_logging("p", false);
+    let s = unsafe {
+        guarded_call_for_tests(fmu.c, Func::DoStep, |_| panic!("simulated failure at 100% #1"))
+    };
+    assert_eq!(s, FATAL);
+    let e = fmu.last();
+    assert_eq!(e.status, FATAL);
+    assert_eq!(e.category, "logStatusFatal");
+    assert!(e.text().contains("internal error: simulated failure at 100% #1"), "{:?}", e.text());
+    // In state fatal nothing but freeing is accepted.
+    assert_eq!(fmu.get_real(&[X]).0, ERROR);
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, ERROR);
+    fmu.assert_error(&["fmi2Reset is not allowed in state fatal"]);
+    let mut st: fmi2FMUstate = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut st) }, ERROR);
+    // A status that is not a panic passes through.
+    assert_eq!(unsafe { guarded_call_for_tests(fmu.c, Func::GetReal, |_| Status::Warning) }, WARNING);
+}
+
+#[test]
+fn initialization_never_aborts() {
+    // Whatever the model does (even an unfinished body), the answer is a status.
+    let fmu = Fmu::new("init");
+    assert_eq!(fmu.setup(Some(0.09)), OK);
+    assert_eq!(fmu.enter(), OK);
+    let s = fmu.exit();
+    assert!(s == OK || s == FATAL, "{s}");
+    if s == FATAL {
+        assert!(fmu.last().text().contains("internal error"));
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// With a running simulation (needs the model)
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn default_run() {
+    let fmu = Fmu::new("run");
+    assert_eq!(fmu.setup(Some(0.09)), OK);
+    assert_eq!(fmu.enter(), OK);
+    // Outputs and calculated parameters are readable in initialization mode.
+    assert_eq!(fmu.get_real(&[X, 101, Z]), (OK, vec![0.0, 2.5, -4.330127018922193]));
+    assert!((fmu.real(MASS) - 2.0).abs() < 1e-12);
+    assert!((fmu.real(INERTIA_XX) - 0.01875).abs() < 1e-12);
+    assert!((fmu.real(2004) - 5.0).abs() < 1e-9, "standoff");
+    assert_eq!(fmu.exit(), OK);
+    assert!((fmu.real(MASS) - 2.0).abs() < 1e-12);
+
+    let h = 1e-4;
+    let mut t = 0.0;
+    for _ in 0..100 {
+        assert_eq!(fmu.step(t, h), OK, "{:?}", fmu.log().last());
+        t += h;
+    }
+    let (s, v) = fmu.get_real(&outputs());
+    assert_eq!(s, OK);
+    assert!(v.iter().all(|x| x.is_finite()), "{v:?}");
+    assert!(fmu.real(PEAK_FORCE) > 100.0, "the front reached the vehicle by 10 ms");
+    // The default case lies outside the Dewey range (SPEC 8.3): warnings, each once,
+    // with status fmi2Warning while the functions answered fmi2OK.
+    let warnings: Vec<String> = fmu.log().into_iter().filter(|e| e.status == WARNING).map(|e| {
+        assert_eq!(e.category, "logStatusWarning");
+        e.text()
+    }).collect();
+    assert!(!warnings.is_empty(), "{:?}", fmu.log());
+    let mut unique = warnings.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(unique.len(), warnings.len(), "each warning once: {warnings:?}");
+    assert!((fmu.last_successful_time() - t).abs() < 1e-12);
+    let mut b = 7;
+    assert_eq!(unsafe { fmi2GetBooleanStatus(fmu.c, fmi2StatusKind_fmi2Terminated, &mut b) }, OK);
+    assert_eq!(b, 0);
+    let mut st = 0;
+    assert_eq!(unsafe { fmi2GetStatus(fmu.c, fmi2StatusKind_fmi2DoStepStatus, &mut st) }, DISCARD);
+    assert_eq!(fmu.last().status, DISCARD);
+    let mut i = 0;
+    assert_eq!(unsafe { fmi2GetIntegerStatus(fmu.c, fmi2StatusKind_fmi2DoStepStatus, &mut i) }, DISCARD);
+    assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, fmi2StatusKind_fmi2PendingStatus, &mut 0.0) }, DISCARD);
+
+    // Parameters are fixed now; inputs are not.
+    assert_eq!(fmu.set_real(&[CHARGE_MASS], &[20.0]), ERROR);
+    fmu.assert_error(&["charge_mass", "1000", "fixed"]);
+    assert_eq!(fmu.set_int(&[WIND_MODEL], &[1]), ERROR);
+    assert_eq!(fmu.set_bool(&[BLAST_ENABLED], &[0]), ERROR);
+    assert_eq!(fmu.set_real(&THRUST, &[5.0, 5.0, 5.0, 5.0]), OK);
+    assert_eq!(fmu.step(t, h), OK);
+    t += h;
+    assert_eq!(fmu.real(THRUST[3]), 5.0);
+
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, OK);
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, ERROR);
+    fmu.assert_error(&["fmi2Terminate is not allowed in state terminated"]);
+    assert_eq!(fmu.step(t, h), ERROR);
+    assert_eq!(fmu.get_real(&[X]).0, OK, "outputs stay readable");
+    assert_eq!(fmu.set_real(&THRUST[..1], &[1.0]), ERROR);
+}
+
+#[test]
+fn do_step_arguments() {
+    let fmu = Fmu::new("steps");
+    fmu.init();
+    for h in [0.0, -1e-3, f64::NAN, f64::INFINITY, 1e300, 1000.5] {
+        assert_eq!(fmu.step(0.0, h), ERROR, "h = {h}");
+        fmu.assert_error(&["communicationStepSize"]);
+    }
+    assert_eq!(fmu.step(1e-3, 1e-3), ERROR);
+    fmu.assert_error(&["currentCommunicationPoint = 0.001 s", "time 0 s"]);
+    assert_eq!(fmu.step(f64::NAN, 1e-3), ERROR);
+    // The refusals changed nothing: stepping goes on.
+    assert_eq!(fmu.step(0.0, 1e-13), OK, "{:?}", fmu.last());
+    assert_eq!(fmu.last_successful_time(), 1e-13);
+    let mut t = 1e-13;
+    // A communication point within 1e-9 max(1, |t|) is accepted.
+    assert_eq!(fmu.step(t + 5e-10, 1e-3 - 1e-13), OK);
+    t += 1e-3 - 1e-13;
+    assert!((fmu.last_successful_time() - 1e-3).abs() < 1e-15);
+    // The host's own sum of step sizes (rounded differently) is accepted.
+    let mut host_t = 1e-3;
+    for _ in 0..8 {
+        assert_eq!(fmu.step(host_t, 1e-2), OK);
+        host_t += 1e-2;
+        t += 1e-2;
+    }
+    // Past the stop time (0.09 s) only within the tolerance.
+    let stop = 0.09;
+    let now = fmu.last_successful_time();
+    assert_eq!(fmu.step(now, stop - now + 1e-6), ERROR);
+    fmu.assert_error(&["stopTime"]);
+    assert_eq!(fmu.step(now, stop - now + 1e-12), OK);
+    let _ = t;
+}
+
+#[test]
+fn fmpy_schedule_reaches_the_stop_time() {
+    // fmpy steps from n dt to (n + 1) dt, so its sum of steps drifts from the FMU's,
+    // and its last step ends at 900 * 1e-4 = 0.09000000000000001 > stopTime 0.09.
+    let fmu = Fmu::new("fmpy");
+    fmu.init();
+    let dt = 1e-4;
+    let mut time = 0.0;
+    for n in 1..=900 {
+        let next = n as f64 * dt;
+        assert_eq!(fmu.step(time, next - time), OK, "step {n}: {:?}", fmu.log().last());
+        time = next;
+    }
+    assert!(fmu.real(Z).is_finite());
+    assert_eq!(fmu.last_successful_time(), 0.09, "ends at the stop time");
+    // A further step within the tolerance is accepted (nothing left to integrate).
+    assert_eq!(fmu.step(0.09, 1e-12), OK);
+    assert_eq!(fmu.step(0.09, 1e-6), ERROR);
+    fmu.assert_error(&["stopTime"]);
+}
+
+#[test]
+fn invalid_parameters_are_refused_at_exit() {
+    let cases: &[(u32, f64, &str)] = &[
+        (CHARGE_MASS, -1.0, "charge_mass"),
+        (CHARGE_MASS, 0.0, "charge_mass"),
+        (BODY_RADIUS, f64::NAN, "body_radius"),
+        (INITIAL_Y, f64::INFINITY, "initial_y"),
+    ];
+    for &(vr, value, name) in cases {
+        let fmu = Fmu::new("bad");
+        assert_eq!(fmu.set_real(&[vr], &[value]), OK, "accepted until initialization");
+        assert_eq!(fmu.setup(None), OK);
+        assert_eq!(fmu.enter(), OK);
+        assert_eq!(fmu.exit(), ERROR, "{name} = {value}");
+        fmu.assert_error(&["fmi2ExitInitializationMode", name]);
+        // State error: outputs readable for diagnosis, no stepping; reset recovers.
+        assert_eq!(fmu.step(0.0, 1e-3), ERROR);
+        fmu.assert_error(&["not allowed in state error"]);
+        let (s, v) = fmu.get_real(&[vr]);
+        assert_eq!(s, OK);
+        assert!(v[0] == value || (v[0].is_nan() && value.is_nan()));
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+        fmu.init();
+        assert_eq!(fmu.step(0.0, 1e-3), OK);
+    }
+    // The vehicle inside the charge.
+    let fmu = Fmu::new("inside");
+    assert_eq!(fmu.set_real(&[INITIAL_Y, INITIAL_Z], &[0.0, -0.01]), OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.exit(), ERROR);
+    fmu.assert_error(&["charge"]);
+}
+
+#[test]
+fn a_failed_step_reports_the_last_successful_time() {
+    // Falling at 100 m/s onto the charge, the blast long before detonation: the body
+    // sphere reaches the charge at about 9.5 ms.
+    let fmu = Fmu::new("fall");
+    assert_eq!(
+        fmu.set_real(&[INITIAL_Y, INITIAL_Z, INITIAL_VZ, DETONATION_TIME], &[0.0, -1.0, 100.0, 10.0]),
+        OK
+    );
+    assert_eq!(fmu.setup(None), OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.exit(), OK, "{:?}", fmu.log());
+    let mut t = 0.0;
+    let mut failed = false;
+    for _ in 0..20 {
+        let s = fmu.step(t, 1e-3);
+        if s != OK {
+            assert_eq!(s, ERROR);
+            failed = true;
+            break;
+        }
+        t += 1e-3;
+    }
+    assert!(failed, "the step into the charge must fail");
+    fmu.assert_error(&["fmi2DoStep", "last successful time"]);
+    let last = fmu.last_successful_time();
+    assert!(last > 0.0 && last < 0.0096, "{last}");
+    assert_eq!(fmu.step(t, 1e-3), ERROR, "no steps after a failure");
+    assert!(fmu.real(Z).is_finite());
+}
+
+/// Runs `n` steps of `h` from `t`, returning the outputs after each step.
+fn run(fmu: &Fmu, t0: f64, h: f64, n: usize) -> Vec<Vec<u64>> {
+    let mut t = t0;
+    (0..n)
+        .map(|_| {
+            assert_eq!(fmu.step(t, h), OK, "{:?}", fmu.log().last());
+            t += h;
+            fmu.output_bits()
+        })
+        .collect()
+}
+
+#[test]
+fn restoring_a_state_continues_bit_for_bit() {
+    let fmu = Fmu::new("restore");
+    fmu.init();
+    let h = 2e-4;
+    run(&fmu, 0.0, h, 20);
+    let state = fmu.get_state();
+    let t = 20.0 * h;
+    let mut first = run(&fmu, t, h, 10);
+    assert_eq!(fmu.set_real(&[THRUST[0]], &[6.0]), OK);
+    first.extend(run(&fmu, t + 10.0 * h, h, 10));
+
+    assert_eq!(fmu.set_state(state), OK);
+    assert!((fmu.last_successful_time() - t).abs() < 1e-15);
+    let mut again = run(&fmu, t, h, 10);
+    assert_eq!(fmu.set_real(&[THRUST[0]], &[6.0]), OK);
+    again.extend(run(&fmu, t + 10.0 * h, h, 10));
+    assert_eq!(first, again);
+    fmu.free_state(state);
+}
+
+#[test]
+fn serialized_state_continues_in_another_instance() {
+    let a = Fmu::new("a");
+    a.init();
+    let h = 1e-4;
+    run(&a, 0.0, h, 60);
+    // A pending input change travels with the state.
+    assert_eq!(a.set_real(&THRUST, &[5.5, 4.0, 4.9, 5.1]), OK);
+    let sa = a.get_state();
+    let bytes = a.serialize(sa);
+    assert!(bytes.starts_with(b"QBLASTFS"));
+    a.free_state(sa);
+
+    let b = Fmu::new("b");
+    let (s, sb) = b.deserialize(&bytes);
+    assert_eq!(s, OK, "{:?}", b.log().last());
+    assert_eq!(b.set_state(sb), OK);
+    b.free_state(sb);
+    let t = 60.0 * h;
+    assert_eq!(run(&a, t, h, 40), run(&b, t, h, 40));
+
+    // Every truncation and a wrong version are refused with a message.
+    for len in (0..bytes.len()).step_by((bytes.len() / 50).max(1)).chain([bytes.len() - 1]) {
+        let (s, st) = b.deserialize(&bytes[..len]);
+        assert_eq!(s, ERROR, "{len} of {} bytes", bytes.len());
+        assert!(st.is_null());
+        b.assert_error(&["fmi2DeSerializeFMUstate"]);
+    }
+    let mut wrong = bytes.clone();
+    wrong[8] = 99;
+    assert_eq!(b.deserialize(&wrong).0, ERROR);
+    b.assert_error(&["version 99"]);
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert_eq!(b.deserialize(&longer).0, ERROR);
+    // Serializing into a too small buffer is refused.
+    let sb = b.get_state();
+    let mut small = vec![0u8; 10];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(b.c, sb, small.as_mut_ptr().cast(), small.len()) }, ERROR);
+    b.assert_error(&["too small"]);
+    b.free_state(sb);
+}
+
+#[test]
+fn serialized_state_before_initialization() {
+    let a = Fmu::new("pre");
+    assert_eq!(a.set_real(&[CHARGE_MASS], &[12.5]), OK);
+    assert_eq!(a.set_int(&[BLAST_MODEL], &[2]), OK);
+    assert_eq!(a.setup(Some(0.05)), OK);
+    let sa = a.get_state();
+    let bytes = a.serialize(sa);
+    a.free_state(sa);
+    let b = Fmu::new("pre2");
+    let (s, sb) = b.deserialize(&bytes);
+    assert_eq!(s, OK, "{:?}", b.log().last());
+    assert_eq!(b.set_state(sb), OK);
+    b.free_state(sb);
+    assert_eq!(b.enter(), OK);
+    assert_eq!(b.real(CHARGE_MASS), 12.5);
+    assert_eq!(b.get_int(&[BLAST_MODEL]), (OK, vec![2]));
+    assert_eq!(b.exit(), OK);
+    // The experiment travelled too: the stop time is 0.05 s.
+    assert_eq!(b.step(0.0, 0.06), ERROR);
+    b.assert_error(&["stopTime"]);
+}
+
+#[test]
+fn reset_returns_to_the_start_values() {
+    let fresh = Fmu::new("fresh");
+    fresh.init();
+    let expected = run(&fresh, 0.0, 1e-4, 30);
+
+    let fmu = Fmu::new("reset");
+    assert_eq!(fmu.set_real(&[CHARGE_MASS, THRUST[0]], &[40.0, 1.0]), OK);
+    assert_eq!(fmu.set_int(&[WIND_MODEL], &[1]), OK);
+    fmu.init();
+    run(&fmu, 0.0, 1e-4, 15);
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.get_real(&[CHARGE_MASS, THRUST[0]]), (OK, vec![10.0, 4.905]));
+    assert_eq!(fmu.get_int(&[WIND_MODEL]), (OK, vec![3]));
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    fmu.init();
+    assert_eq!(run(&fmu, 0.0, 1e-4, 30), expected);
+}
+
+#[test]
+fn instances_in_threads_are_independent_and_identical() {
+    let serial = {
+        let fmu = Fmu::new("serial");
+        fmu.init();
+        run(&fmu, 0.0, 1e-4, 80)
+    };
+    let handles: Vec<_> = (0..4)
+        .map(|i| {
+            std::thread::spawn(move || {
+                let fmu = Fmu::new(&format!("thread {i}"));
+                // A second instance in the same thread with other parameters must not interfere.
+                let other = Fmu::new("other");
+                assert_eq!(other.set_real(&[CHARGE_MASS], &[50.0]), OK);
+                other.init();
+                fmu.init();
+                let mut out = Vec::new();
+                let mut t = 0.0;
+                for _ in 0..80 {
+                    assert_eq!(other.step(t, 1e-4), OK);
+                    assert_eq!(fmu.step(t, 1e-4), OK);
+                    t += 1e-4;
+                    out.push(fmu.output_bits());
+                }
+                out
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(h.join().unwrap(), serial);
+    }
+}
+
+#[test]
+fn inputs_change_the_motion() {
+    // Blast off, no air: 10% more thrust on every rotor accelerates upward at 0.1 g.
+    let fmu = Fmu::new("thrust");
+    assert_eq!(fmu.set_bool(&[BLAST_ENABLED], &[0]), OK);
+    assert_eq!(fmu.set_real(&[1020], &[0.0]), OK);
+    assert_eq!(fmu.set_real(&THRUST, &[4.905 * 1.1; 4]), OK);
+    fmu.init();
+    run(&fmu, 0.0, 1e-2, 1);
+    let vz = fmu.real(105);
+    assert!((vz - (-0.1 * 9.81 * 1e-2)).abs() < 1e-9, "{vz}");
+    // A roll rate appears with differential thrust.
+    assert_eq!(fmu.set_real(&THRUST, &[5.0, 4.81, 4.81, 5.0]), OK);
+    run(&fmu, 1e-2, 1e-2, 1);
+    assert!(fmu.real(P).abs() > 0.0);
+}
