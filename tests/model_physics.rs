@@ -21,6 +21,7 @@ fn state(sim: &Simulation) -> Vec<(&'static str, f64)> {
         ("roll", o.roll), ("pitch", o.pitch), ("yaw", o.yaw), ("p", o.p), ("q", o.q), ("r", o.r),
         ("qw", o.qw), ("qx", o.qx), ("qy", o.qy), ("qz", o.qz),
         ("blast_impulse_x", o.blast_impulse[0]), ("blast_impulse_y", o.blast_impulse[1]), ("blast_impulse_z", o.blast_impulse[2]),
+        ("peak_blast_force", o.peak_blast_force), ("peak_blast_moment", o.peak_blast_moment),
     ]
 }
 

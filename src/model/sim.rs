@@ -139,6 +139,9 @@ pub struct Simulation {
     peak_moment: f64,
     /// Peaks cover [start, peak_until].
     peak_until: f64,
+    /// Local maxima of the current internal step (a cache: recomputed from the step's
+    /// dense output when missing, so it is not serialized).
+    scan: StepMaxima,
     warned: u8,
     pending_warnings: Vec<String>,
 }
@@ -196,6 +199,7 @@ impl Simulation {
             peak_force: 0.0,
             peak_moment: 0.0,
             peak_until: start_time,
+            scan: StepMaxima::EMPTY,
             warned: 0,
             pending_warnings: Vec::new(),
         };
@@ -337,65 +341,89 @@ impl Simulation {
         (l.blast_force.norm(), l.blast_moment.norm())
     }
 
-    /// Extend the running maxima over [peak_until, until] within the current step.
-    fn update_peaks(&mut self, until: f64) {
-        if self.model.blast.is_none() {
-            self.peak_until = until;
+    /// Find the local maxima of |blast force| and |blast moment| on the current internal
+    /// step [t0, t1], once per step: samples, then Brent's method on every sample at
+    /// least as large as its neighbours that could matter for the running peak.
+    fn scan_step(&mut self) {
+        let (a, b) = (self.stepper.t0, self.stepper.t1);
+        if self.scan.t0 == a && self.scan.t1 == b {
             return;
         }
-        let a = self.peak_until.max(self.stepper.t0);
-        let b = until.min(self.stepper.t1);
-        if b <= a {
-            self.peak_until = self.peak_until.max(until);
-            return;
-        }
+        let mut scan = StepMaxima { t0: a, t1: b, ..StepMaxima::EMPTY };
         let mode = self.stepper.step_mode;
-        if mode.phase.iter().all(|p| *p == Phase::Ahead) {
-            self.peak_until = until;
+        let loaded = self.model.blast.is_some() && mode.phase.iter().any(|p| *p != Phase::Ahead);
+        if !loaded || b <= a {
+            scan.quiet = true;
+            self.scan = scan;
             return;
         }
-        // Far into the decay no new maximum can appear: skip the search.
+        // Far into the decay no new maximum can appear.
         let ya = self.stepper.state_at(a);
         if let Some((bf, bm)) = self.model.decaying_blast_bounds(a, &ya, &mode) {
             if bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment {
-                self.peak_until = until;
+                scan.quiet = true;
+                self.scan = scan;
                 return;
             }
         }
+        scan.quiet = false;
         let eval = |t: f64| -> (f64, f64) {
             let y = self.stepper.state_at(t);
             self.blast_magnitudes(t, &y, &mode)
         };
-        const SAMPLES: usize = 8;
         let mut ts = [0.0; SAMPLES + 1];
         let mut fs = [(0.0, 0.0); SAMPLES + 1];
         for i in 0..=SAMPLES {
             ts[i] = if i == SAMPLES { b } else { a + (b - a) * i as f64 / SAMPLES as f64 };
             fs[i] = eval(ts[i]);
         }
-        let mut best_f = fs.iter().fold(self.peak_force, |m, v| m.max(v.0));
-        let mut best_m = fs.iter().fold(self.peak_moment, |m, v| m.max(v.1));
-        for i in 0..=SAMPLES {
-            for which in 0..2 {
-                let pick = |v: (f64, f64)| if which == 0 { v.0 } else { v.1 };
+        let running = [
+            fs.iter().fold(self.peak_force, |m, v| m.max(v.0)),
+            fs.iter().fold(self.peak_moment, |m, v| m.max(v.1)),
+        ];
+        for which in 0..2 {
+            let pick = |v: (f64, f64)| if which == 0 { v.0 } else { v.1 };
+            for i in 0..=SAMPLES {
                 let lo = i.saturating_sub(1);
                 let hi = (i + 1).min(SAMPLES);
                 let (l, c, r) = (pick(fs[lo]), pick(fs[i]), pick(fs[hi]));
                 // A sample at least as large as its neighbours brackets a maximum (at an end
-                // sample the maximum may lie just inside); refine those that could matter.
-                let running = if which == 0 { best_f } else { best_m };
-                if c >= l && c >= r && c > 0.0 && c >= 0.5 * running {
-                    let v = golden_max(|t| pick(eval(t)), ts[lo], ts[hi]);
-                    if which == 0 {
-                        best_f = best_f.max(v);
-                    } else {
-                        best_m = best_m.max(v);
-                    }
+                // sample the maximum may lie just inside).
+                if c >= l && c >= r && c > 0.0 && c >= 0.5 * running[which] {
+                    let (t, v) = brent_max(|t| pick(eval(t)), ts[lo], ts[hi]);
+                    let list = if which == 0 { &mut scan.force } else { &mut scan.moment };
+                    list[i] = (t, v);
                 }
             }
         }
-        self.peak_force = best_f;
-        self.peak_moment = best_m;
+        self.scan = scan;
+    }
+
+    /// Extend the running maxima over [peak_until, until] within the current step: the
+    /// maximum over an interval is at its end or at an interior local maximum.
+    fn update_peaks(&mut self, until: f64) {
+        let b = until.min(self.stepper.t1);
+        if self.model.blast.is_none() || b <= self.peak_until.max(self.stepper.t0) {
+            self.peak_until = self.peak_until.max(until);
+            return;
+        }
+        self.scan_step();
+        if !self.scan.quiet {
+            let mode = self.stepper.step_mode;
+            let (mut f, mut m) = self.blast_magnitudes(b, &self.stepper.state_at(b), &mode);
+            for &(t, v) in &self.scan.force {
+                if t <= b {
+                    f = f.max(v);
+                }
+            }
+            for &(t, v) in &self.scan.moment {
+                if t <= b {
+                    m = m.max(v);
+                }
+            }
+            self.peak_force = self.peak_force.max(f);
+            self.peak_moment = self.peak_moment.max(m);
+        }
         self.peak_until = until;
     }
 
@@ -570,6 +598,7 @@ impl Simulation {
             peak_force,
             peak_moment,
             peak_until,
+            scan: StepMaxima::EMPTY,
             warned,
             pending_warnings,
         })
@@ -622,10 +651,29 @@ fn normalize_quaternion(y: &mut State) {
     }
 }
 
-/// Maximum of f on [a, b] (unimodal near its maximum) by Brent's method: parabolic
-/// steps with golden-section safeguards, to a bracket of 1e-8 of the initial width
-/// (the value is then exact to far better than 1e-9 relative).
-fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+/// Samples per internal step for the peak search.
+const SAMPLES: usize = 8;
+
+/// Local maxima (time, value) found on one internal step; unused entries are (+inf, 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StepMaxima {
+    t0: f64,
+    t1: f64,
+    /// No maximum can appear on this step (no load, or a decay bounded below the peaks).
+    quiet: bool,
+    force: [(f64, f64); SAMPLES + 1],
+    moment: [(f64, f64); SAMPLES + 1],
+}
+
+impl StepMaxima {
+    const EMPTY: StepMaxima =
+        StepMaxima { t0: f64::NAN, t1: f64::NAN, quiet: true, force: [(f64::INFINITY, 0.0); SAMPLES + 1], moment: [(f64::INFINITY, 0.0); SAMPLES + 1] };
+}
+
+/// Maximum (time, value) of f on [a, b] (unimodal near its maximum) by Brent's method:
+/// parabolic steps with golden-section safeguards, to a bracket of 1e-8 of the initial
+/// width (the value is then exact to far better than 1e-9 relative).
+fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     let g = 0.5 * (3.0 - 5f64.sqrt());
     let (mut a, mut b) = (a, b);
     let tol = 1e-8 * (b - a);
@@ -633,7 +681,7 @@ fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     let (mut w, mut v) = (x, x);
     let mut fx = -f(x);
     let (mut fw, mut fv) = (fx, fx);
-    let mut best = -fx;
+    let mut best = (x, -fx);
     let (mut d, mut e): (f64, f64) = (0.0, 0.0);
     for _ in 0..100 {
         let m = 0.5 * (a + b);
@@ -666,7 +714,9 @@ fn golden_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
         }
         let u = if d.abs() >= tol { x + d } else { x + tol.copysign(d) };
         let fu = -f(u);
-        best = best.max(-fu);
+        if -fu > best.1 {
+            best = (u, -fu);
+        }
         if fu <= fx {
             if u < x {
                 b = x;
