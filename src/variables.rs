@@ -811,19 +811,9 @@ pub fn guid() -> String {
 // Documentation
 // ---------------------------------------------------------------------------
 
+/// HTML text and attributes take the same escapes as XML attributes.
 fn html_escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
+    fmu_build::escape_attr(text)
 }
 
 fn unit_text(v: &Var) -> String {

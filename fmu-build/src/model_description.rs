@@ -438,8 +438,8 @@ pub fn format_f64(value: f64) -> Option<String> {
 
 /// Escapes text for a double-quoted XML attribute. Tab, newline and carriage
 /// return become character references so that attribute normalisation does
-/// not turn them into spaces.
-fn escape_attr(text: &str) -> String {
+/// not turn them into spaces. The result is also safe as HTML text or attribute.
+pub fn escape_attr(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
