@@ -831,9 +831,14 @@ fn default_run() {
 fn do_step_arguments() {
     let fmu = Fmu::new("steps");
     fmu.init();
-    for h in [0.0, -1e-3, f64::NAN, f64::INFINITY, 1e300, 1000.5] {
+    for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
         assert_eq!(fmu.step(0.0, h), ERROR, "h = {h}");
         fmu.assert_error(&["communicationStepSize"]);
+    }
+    // Any positive h is a valid step size; these pass the stop time.
+    for h in [1e300, 1000.5] {
+        assert_eq!(fmu.step(0.0, h), ERROR, "h = {h}");
+        fmu.assert_error(&["stopTime = 0.09 s"]);
     }
     assert_eq!(fmu.step(1e-3, 1e-3), ERROR);
     fmu.assert_error(&["currentCommunicationPoint = 0.001 s", "time 0 s"]);

@@ -306,6 +306,34 @@ fn shock_tube_experiment() {
 }
 
 #[test]
+fn a_step_too_long_for_the_budget_is_refused_at_once() {
+    let p = Parameters::default();
+    let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, None).unwrap();
+    let t = std::time::Instant::now();
+    let e = sim.advance(1e6).unwrap_err();
+    assert!(e.to_string().contains("split it"), "{e}");
+    assert!(t.elapsed().as_secs_f64() < 1.0);
+    // Nothing was spoilt: the simulation goes on.
+    sim.advance(1e-3).unwrap();
+    assert_eq!(sim.time(), 1e-3);
+}
+
+#[test]
+fn corrupted_states_are_refused() {
+    let p = Parameters::default();
+    let mut a = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+    a.advance(5.5e-3).unwrap();
+    let bytes = a.serialize("g");
+    let mut refused = 0;
+    for i in 8..bytes.len() {
+        let mut b = bytes.clone();
+        b[i] ^= 1;
+        refused += Simulation::deserialize(&b, "g").is_err() as usize;
+    }
+    assert_eq!(refused, bytes.len() - 8, "every altered byte is caught");
+}
+
+#[test]
 fn steps_may_end_a_hair_past_the_stop_time() {
     // Hosts accumulate t += h, so the last step may end at 0.09000000000000001.
     let p = Parameters::default();
@@ -319,4 +347,16 @@ fn steps_may_end_a_hair_past_the_stop_time() {
     assert_close(&sim, &reference, 1e-8, 1e-10, "overshoot by rounding");
     let e = sim.advance(1e-4).unwrap_err();
     assert!(e.to_string().contains("stop time"), "{e}");
+}
+
+#[test]
+fn outputs_before_initialization_are_at_the_start_time() {
+    // A charge that went off 10 ms before a start time of 1 s: the blast is under way.
+    let p = Parameters { detonation_time: 0.99, ..Parameters::default() };
+    let before = quadblast::model::initial_outputs(&p, 1.0);
+    let sim = Simulation::new(&p, 1.0, [4.905; 4], None, None).unwrap();
+    let after = sim.outputs();
+    assert!(before.overpressure != 0.0);
+    assert_eq!(before.overpressure, after.overpressure);
+    assert_eq!(before.blast_force, after.blast_force);
 }

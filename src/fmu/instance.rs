@@ -35,7 +35,7 @@
 //! - A failure of the model (parameters refused at fmi2ExitInitializationMode, a
 //!   failed fmi2DoStep) answers fmi2Error and moves the instance to state error, from
 //!   which fmi2Reset, fmi2SetFMUstate and fmi2FreeInstance recover or release it.
-//! - fmi2DoStep accepts 0 < h <= [`MAX_COMMUNICATION_STEP`] (1000 s), a communication point within 1e-9 max(1, |t|) of the
+//! - fmi2DoStep accepts any h > 0 that the model's step budget can reach ([`crate::model::sim::MAX_STEPS_PER_ADVANCE`] internal steps), a communication point within 1e-9 max(1, |t|) of the
 //!   instance's time, and a step that ends after a defined stop time by at most
 //!   1e-9 max(1, |stopTime|); such a step ends exactly at the stop time.
 //! - A panic (caught in `ffi.rs`) answers fmi2Fatal and moves the instance to state
@@ -45,7 +45,7 @@
 //!
 //! Messages are formatted here, then `%` and `#` are escaped as `%%` and `##` (the
 //! host's logger is printf-like, and FMI 2.0 reads `#r123#` as a value reference).
-//! Messages with status fmi2Discard, fmi2Error and fmi2Fatal are always logged;
+//! Messages with status fmi2Error and fmi2Fatal are always logged;
 //! the others (categories logEvents, logStatusWarning) only when enabled by the
 //! `loggingOn` argument of fmi2Instantiate or by fmi2SetDebugLogging.
 
@@ -366,7 +366,7 @@ impl Data {
     fn outputs(&self) -> Outputs {
         match &self.sim {
             Some(sim) => sim.outputs(),
-            None => initial_outputs(&self.params),
+            None => initial_outputs(&self.params, self.experiment.start_time),
         }
     }
 
@@ -500,12 +500,6 @@ fn status_kind_name(kind: sys::fmi2StatusKind) -> String {
     }
 }
 
-/// The largest communication step one fmi2DoStep accepts (s). The model integrates
-/// internally at most `solver_max_step` at a time (about 30 ms of CPU per simulated
-/// second with the defaults), so an unbounded h (1e300) would never return; longer
-/// intervals are split by the host.
-pub const MAX_COMMUNICATION_STEP: f64 = 1000.0;
-
 /// Tolerance on time comparisons: 1e-9 max(1, |t|) (SPEC 8.4).
 fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
@@ -589,7 +583,7 @@ impl Instance {
     // --- logging -------------------------------------------------------------
 
     fn log(&self, status: Status, category: Category, message: &str) {
-        let always = status >= Status::Discard;
+        let always = status >= Status::Error;
         if !(always || self.enabled[category as usize]) {
             return;
         }
@@ -1082,14 +1076,6 @@ impl Instance {
         };
         if !(h.is_finite() && h > 0.0) {
             return self.fail(func, &format!("communicationStepSize = {h} must be a positive finite number"));
-        }
-        if h > MAX_COMMUNICATION_STEP {
-            return self.fail(
-                func,
-                &format!(
-                    "communicationStepSize = {h} s exceeds the largest step QuadBlast takes in one call, {MAX_COMMUNICATION_STEP} s: split the interval"
-                ),
-            );
         }
         if !t.is_finite() || (t - time).abs() > time_tolerance(t) {
             return self.fail(

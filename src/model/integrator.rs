@@ -223,6 +223,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if !(t0.is_finite() && t1.is_finite() && t1 >= t0 && h.is_finite() && h > 0.0) {
             return Err("integrator times or step out of range".into());
         }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && g1.iter().all(|g| !g.is_infinite())) {
+            return Err("non-finite integrator state".into());
+        }
+        if dense_ready && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12)) {
+            return Err("dense output inconsistent with its step".into());
+        }
         Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, f1, f1_ready, h, g1, fired_at_t1, fired_sign, stats })
     }
 

@@ -176,6 +176,8 @@ enum Range {
     Finite,
     /// (0, max]
     PositiveUpTo(f64),
+    /// [lo, inf), with its text
+    AtLeast(f64, &'static str),
     /// [lo, hi], with its text
     Closed(f64, f64, &'static str),
 }
@@ -191,6 +193,7 @@ impl Range {
             Range::Negative => v < 0.0,
             Range::Finite => true,
             Range::PositiveUpTo(max) => v > 0.0 && v <= max,
+            Range::AtLeast(lo, _) => v >= lo,
             Range::Closed(lo, hi, _) => v >= lo && v <= hi,
         }
     }
@@ -203,6 +206,7 @@ impl Range {
             Range::Finite => "any finite value",
             Range::PositiveUpTo(_) => "(0, 1e7] kg",
             Range::Closed(_, _, text) => text,
+            Range::AtLeast(_, text) => text,
         }
     }
 }
@@ -249,7 +253,7 @@ impl Parameters {
             ("initial_q", self.initial_q, Finite),
             ("initial_r", self.initial_r, Finite),
             ("solver_tolerance", self.solver_tolerance, Closed(1e-14, 1e-3, "[1e-14, 1e-3]")),
-            ("solver_max_step", self.solver_max_step, Positive),
+            ("solver_max_step", self.solver_max_step, AtLeast(1e-8, ">= 1e-8 s (finite)")),
             ("solver_step", self.solver_step, Closed(1e-8, 1e-2, "[1e-8, 1e-2] s")),
         ]
     }

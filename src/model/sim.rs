@@ -10,6 +10,7 @@ use super::params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry
 use super::sphere::Phase;
 use super::vehicle::SPHERE_NAMES;
 use nalgebra::Vector3;
+use std::cell::Cell;
 
 /// Everything an FMU output needs (SPEC 8.2), SI units, inertial or body as named there.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -144,6 +145,8 @@ pub struct Simulation {
     scan: StepMaxima,
     warned: u8,
     pending_warnings: Vec<String>,
+    /// Outputs at `time`, computed on first request (hosts read them one by one).
+    outputs_cache: Cell<Option<Outputs>>,
 }
 
 fn method_of(p: &Parameters, tolerance: Option<f64>) -> Method {
@@ -165,14 +168,22 @@ impl Simulation {
         if !start_time.is_finite() {
             return Err(ModelError::BadStep(format!("start time {start_time} is not finite")));
         }
-        if let Some(tol) = tolerance {
-            if !(1e-14..=1e-3).contains(&tol) {
-                return Err(ModelError::Parameter(ParamError { name: "tolerance (fmi2SetupExperiment)", value: tol, allowed: "[1e-14, 1e-3]" }));
+        // A host's tolerance outside the solver's range is brought into it, with a warning.
+        let mut notes = Vec::new();
+        let tolerance = match tolerance {
+            Some(tol) if !tol.is_finite() || tol <= 0.0 => {
+                return Err(ModelError::Parameter(ParamError { name: "tolerance (fmi2SetupExperiment)", value: tol, allowed: "a positive finite number" }));
             }
-        }
+            Some(tol) if !(1e-14..=1e-3).contains(&tol) => {
+                let used = tol.clamp(1e-14, 1e-3);
+                notes.push(format!("the experiment's tolerance {tol} is outside the solver's range [1e-14, 1e-3]; using {used}"));
+                Some(used)
+            }
+            other => other,
+        };
         if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop > start_time) {
-                return Err(ModelError::BadStep(format!("stop time {stop} must be finite and after the start time {start_time}")));
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(ModelError::BadStep(format!("stop time {stop} must be finite and not before the start time {start_time}")));
             }
         }
         check_thrust(&thrust)?;
@@ -201,7 +212,8 @@ impl Simulation {
             peak_until: start_time,
             scan: StepMaxima::EMPTY,
             warned: 0,
-            pending_warnings: Vec::new(),
+            pending_warnings: notes,
+            outputs_cache: Cell::new(None),
         };
         // Peaks at the start instant.
         let (f, m) = sim.blast_magnitudes(start_time, &y, &sim.stepper.mode);
@@ -253,6 +265,7 @@ impl Simulation {
         if !(h > 0.0 && h.is_finite()) {
             return Err(ModelError::BadStep(format!("communication step size {h} must be positive and finite")));
         }
+        self.outputs_cache.set(None);
         let target = self.time + h;
         if target == self.time {
             return Err(ModelError::BadStep(format!("communication step size {h} is too small to advance from t = {} s", self.time)));
@@ -278,6 +291,16 @@ impl Simulation {
             Some(stop) => (target.min(stop), stop),
             None => (target, target),
         };
+        // Refuse at once what the step limits cannot reach within the budget.
+        let finest = match self.params.solver {
+            SolverKind::Adaptive => self.params.solver_max_step,
+            SolverKind::FixedStep => self.params.solver_step,
+        };
+        if (integrate_to - self.stepper.t1) / finest > MAX_STEPS_PER_ADVANCE as f64 {
+            return Err(ModelError::BadStep(format!(
+                "a communication step of {h} s needs more than {MAX_STEPS_PER_ADVANCE} internal steps of at most {finest} s: split it"
+            )));
+        }
         let mut budget = MAX_STEPS_PER_ADVANCE;
         while self.stepper.t1 < integrate_to {
             if budget == 0 {
@@ -428,6 +451,15 @@ impl Simulation {
     }
 
     pub fn outputs(&self) -> Outputs {
+        if let Some(o) = self.outputs_cache.get() {
+            return o;
+        }
+        let o = self.compute_outputs();
+        self.outputs_cache.set(Some(o));
+        o
+    }
+
+    fn compute_outputs(&self) -> Outputs {
         let y = &self.state;
         let t = self.time;
         let mode = self.mode_now();
@@ -529,6 +561,8 @@ impl Simulation {
         for s in &self.pending_warnings {
             w.bytes(s.as_bytes());
         }
+        let check = fnv1a(&w.0);
+        w.u64(check);
         w.0
     }
 
@@ -538,7 +572,19 @@ impl Simulation {
         if bytes.len() < STATE_MAGIC.len() || &bytes[..STATE_MAGIC.len()] != STATE_MAGIC {
             return Err(bad("not a QuadBlast simulation state (wrong magic)".into()));
         }
-        let mut r = Reader::new(&bytes[STATE_MAGIC.len()..]);
+        if bytes.len() < STATE_MAGIC.len() + 12 {
+            return Err(bad(format!("truncated: {} bytes", bytes.len())));
+        }
+        let (body, check) = bytes.split_at(bytes.len() - 8);
+        let mut r = Reader::new(&body[STATE_MAGIC.len()..]);
+        let version = r.u32().map_err(bad)?;
+        if version != STATE_VERSION {
+            return Err(bad(format!("format version {version}, this build reads version {STATE_VERSION}")));
+        }
+        if u64::from_le_bytes(check.try_into().map_err(|_| bad("checksum".into()))?) != fnv1a(body) {
+            return Err(bad("checksum mismatch: the bytes were altered or truncated".into()));
+        }
+        let mut r = Reader::new(&body[STATE_MAGIC.len()..]);
         let version = r.u32().map_err(bad)?;
         if version != STATE_VERSION {
             return Err(bad(format!("format version {version}, this build reads version {STATE_VERSION}")));
@@ -584,6 +630,23 @@ impl Simulation {
         if thrust.iter().any(|v| !v.is_finite()) || state.iter().any(|v| !v.is_finite()) {
             return Err(bad("non-finite state or thrust".into()));
         }
+        if !(peak_force.is_finite() && peak_force >= 0.0 && peak_moment.is_finite() && peak_moment >= 0.0 && peak_until.is_finite()) {
+            return Err(bad("invalid running peaks".into()));
+        }
+        if has_stop && !(stop.is_finite() && time <= stop + 1e-9 * stop.abs().max(1.0)) {
+            return Err(bad(format!("stop time {stop} does not fit time {time}")));
+        }
+        // The integration method must be the one the parameters ask for.
+        let method_ok = match (stepper.method, params.solver) {
+            (Method::Adaptive { rtol, atol, max_step }, SolverKind::Adaptive) => {
+                (1e-14..=1e-3).contains(&rtol) && atol == rtol && max_step == params.solver_max_step
+            }
+            (Method::Fixed { step }, SolverKind::FixedStep) => step == params.solver_step,
+            _ => false,
+        };
+        if !method_ok {
+            return Err(bad("the integrator settings do not match the parameters".into()));
+        }
         Ok(Simulation {
             model: Model::new(&params),
             params,
@@ -601,15 +664,23 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned,
             pending_warnings,
+            outputs_cache: Cell::new(None),
         })
     }
 }
 
-/// Internal steps one call of `advance` may take (a few seconds of CPU): a host's
-/// communication step that would need more is refused instead of hanging the host.
-pub const MAX_STEPS_PER_ADVANCE: u32 = 2_000_000;
+/// Internal steps one call of `advance` may take: 500 s of flight at the default
+/// solver_max_step, and at most some 25 s of CPU where a stiff setting (a huge drag
+/// coefficient) forces tiny steps. A communication step that needs more is refused
+/// instead of hanging the host.
+pub const MAX_STEPS_PER_ADVANCE: u32 = 500_000;
 
 const STATE_MAGIC: &[u8; 8] = b"QBLSTATE";
+
+/// 64-bit FNV-1a, the serialized state's checksum.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
+}
 const STATE_VERSION: u32 = 1;
 
 fn encode_mode(m: &Mode, w: &mut Writer) {
@@ -786,10 +857,10 @@ fn outputs_from(model: &Model, t: f64, y: &State, loads: &Loads, peak_force: f64
 }
 
 /// The outputs before initialization (from the start values, no validation; NaN-safe).
-pub fn initial_outputs(params: &Parameters) -> Outputs {
+pub fn initial_outputs(params: &Parameters, start_time: f64) -> Outputs {
     let model = Model::new(params);
     let y = dynamics::initial_state(params);
-    let t = 0.0;
+    let t = start_time;
     let mode = model.mode_at(t, &y);
     let k = model.kinematics(&y);
     let loads = model.loads(t, &y, &mode, &k, false);
