@@ -1,0 +1,205 @@
+"""Shared fixtures and helpers of the QuadBlast FMU suite.
+
+The FMU under test is $QUADBLAST_FMU (default: target/fmu/QuadBlast.fmu, what
+`cargo xtask fmu` writes). $QUADBLAST_REFERENCE (default:
+target/fmu/reference.json, written by `cargo xtask test`) holds the model crate
+run directly, without FMI.
+"""
+
+import ctypes
+import json
+import math
+import os
+import pathlib
+import shutil
+import tempfile
+
+import numpy as np
+import pytest
+
+import fmpy
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+STOP = 0.09
+HOVER = 4.905
+#: Default initial position (SPEC 8.3): d0 = 5 m on theta_B = 90 deg, phi_B = 150 deg.
+X0 = (0.0, 2.5, -2.5 * math.sqrt(3.0))
+#: Unit ray from the charge (origin) to the vehicle's initial position.
+RAY = (0.0, 0.5, -math.sqrt(3.0) / 2.0)
+
+POSITION = ["x", "y", "z"]
+VELOCITY = ["vx", "vy", "vz"]
+EULER = ["roll", "pitch", "yaw"]
+RATES = ["p", "q", "r"]
+QUATERNION = ["qw", "qx", "qy", "qz"]
+IMPULSE = ["blast_impulse_x", "blast_impulse_y", "blast_impulse_z"]
+#: The states the suite compares across runs (SPEC 6: "every state").
+STATE = POSITION + VELOCITY + EULER + RATES + QUATERNION + IMPULSE
+TRIPLES = ["blast_force", "blast_moment", "drag_force", "drag_moment", "blast_impulse", "wind"]
+OUTPUTS = (
+    STATE[:16]
+    + [f"{t}_{a}" for t in TRIPLES for a in "xyz"]
+    + ["peak_blast_force", "peak_blast_moment", "overpressure"]
+)
+
+
+def fmu_path() -> pathlib.Path:
+    return pathlib.Path(os.environ.get("QUADBLAST_FMU", ROOT / "target" / "fmu" / "QuadBlast.fmu"))
+
+
+@pytest.fixture(scope="session")
+def fmu():
+    path = fmu_path()
+    if not path.is_file():
+        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu` (or set QUADBLAST_FMU)")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def md(fmu):
+    return fmpy.read_model_description(fmu)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu):
+    d = tempfile.mkdtemp(prefix="quadblast-fmu-")
+    fmpy.extract(fmu, unzipdir=d)
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def vr(md):
+    """name -> value reference"""
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def variables(md):
+    """name -> fmpy ScalarVariable"""
+    return {v.name: v for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def reference():
+    """The model crate run directly (cargo xtask test writes it)."""
+    path = pathlib.Path(
+        os.environ.get("QUADBLAST_REFERENCE", ROOT / "target" / "fmu" / "reference.json")
+    )
+    if not path.is_file():
+        pytest.skip(f"no {path}: `cargo xtask test` (or `cargo xtask reference`) writes it")
+    return json.loads(path.read_text())
+
+
+@pytest.fixture(scope="session")
+def simulate(unzipdir, md):
+    """simulate_fmu on the extracted FMU (CoSimulation, default experiment unless given)."""
+
+    def run(**kwargs):
+        kwargs.setdefault("fmi_type", "CoSimulation")
+        kwargs.setdefault("output_interval", 1e-4)
+        kwargs.setdefault("validate", False)
+        return fmpy.simulate_fmu(unzipdir, model_description=md, **kwargs)
+
+    return run
+
+
+@pytest.fixture(scope="session")
+def default_run(simulate):
+    """The default experiment at output_interval 1e-4 (shared by several tests)."""
+    return simulate()
+
+
+def terminal(result, names=STATE):
+    return {n: float(result[n][-1]) for n in names}
+
+
+def assert_close(actual, expected, rel, abs_floor, what=""):
+    """|a - e| <= max(rel * max(|a|, |e|), abs_floor) for every name, with a table on failure."""
+    bad = []
+    for name, e in expected.items():
+        a = actual[name]
+        tol = max(rel * max(abs(a), abs(e)), abs_floor)
+        if not (abs(a - e) <= tol):
+            bad.append(f"  {name}: {a!r} vs {e!r} (diff {abs(a - e):.3e} > tol {tol:.3e})")
+    assert not bad, f"{what} differs (rel {rel}, abs floor {abs_floor}):\n" + "\n".join(bad)
+
+
+def thrust_signal(times, values):
+    """fmpy input: structured array with time and thrust_1..4 (values: rows of 4)."""
+    dtype = [("time", np.float64)] + [(f"thrust_{i}", np.float64) for i in range(1, 5)]
+    return np.array([(t, *v) for t, v in zip(times, values)], dtype=dtype)
+
+
+class Slave:
+    """An FMU2Slave on the extracted FMU with a logger that records every message."""
+
+    def __init__(self, unzipdir, md, name="instance", logging_on=False):
+        self.messages = []  # (status, category, message)
+        self.fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+
+        def log(env, instance, status, category, message):
+            self.messages.append(
+                (int(status), (category or b"").decode(errors="replace"), (message or b"").decode(errors="replace"))
+            )
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(log)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(fmpy.calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(fmpy.free)
+        try:  # fmpy's C proxy formats the message (vsnprintf) like a C host would
+            from fmpy.logging import addLoggerProxy
+
+            addLoggerProxy(ctypes.byref(cb))
+        except Exception:
+            pass
+        self._callbacks = cb  # keep alive
+        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+        self.t = 0.0
+
+    def setup(self, start=0.0, stop=STOP, reals=None, booleans=None, integers=None, vr=None):
+        self.fmu.setupExperiment(startTime=start, stopTime=stop)
+        self.set(reals, booleans, integers, vr)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.t = start
+
+    def set(self, reals=None, booleans=None, integers=None, vr=None):
+        for values, setter in ((reals, self.fmu.setReal), (booleans, self.fmu.setBoolean), (integers, self.fmu.setInteger)):
+            if values:
+                setter([vr[n] for n in values], list(values.values()))
+
+    def step_to(self, t_end, h):
+        """Steps on fmpy's grid t_n = t0 + n h until t_end (isclose)."""
+        t0 = self.t
+        n = 0
+        while not (self.t > t_end or math.isclose(self.t, t_end)):
+            nxt = t0 + (n + 1) * h
+            if nxt > t_end and not math.isclose(nxt, t_end):
+                nxt = t_end
+            self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=nxt - self.t)
+            self.t = nxt
+            n += 1
+
+    def get(self, names, vr):
+        return dict(zip(names, self.fmu.getReal([vr[n] for n in names])))
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()

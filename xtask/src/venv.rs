@@ -1,0 +1,169 @@
+//! `cargo xtask venv`: the Python environment of the demo, the tests and the benchmark.
+//!
+//! `target/venv` is made with `python3 -m venv` (Debian: package python3-venv) and
+//! filled from `tests/python/requirements.txt` (everything pinned with ==, binary
+//! wheels only, PyPI only). A stamp file inside the venv holds the requirements that
+//! were installed; the install runs again when the requirements file is newer than
+//! the stamp or its content differs. Nothing is installed outside `target/`.
+
+use crate::util::{self, Failure, Project};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+const REQUIREMENTS: &str = "tests/python/requirements.txt";
+const STAMP: &str = ".quadblast-requirements.stamp";
+
+/// The interpreter that creates the venv: `$QUADBLAST_PYTHON`, else `python3`.
+fn base_python() -> PathBuf {
+    std::env::var_os("QUADBLAST_PYTHON")
+        .filter(|p| !p.is_empty())
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("python3"))
+}
+
+/// `target/venv`.
+pub fn venv_dir(project: &Project) -> PathBuf {
+    project.target.join("venv")
+}
+
+/// The venv's interpreter.
+pub fn venv_python(project: &Project) -> PathBuf {
+    let dir = venv_dir(project);
+    if cfg!(windows) {
+        dir.join("Scripts").join("python.exe")
+    } else {
+        dir.join("bin").join("python")
+    }
+}
+
+/// A console script installed in the venv (`fmpy`, `fmutool`, ...).
+#[allow(dead_code)]
+pub fn venv_script(project: &Project, name: &str) -> PathBuf {
+    let dir = venv_dir(project);
+    if cfg!(windows) {
+        dir.join("Scripts").join(format!("{name}.exe"))
+    } else {
+        dir.join("bin").join(name)
+    }
+}
+
+/// Whether `python -m pip --version` works (a venv made without ensurepip has no pip).
+fn has_pip(python: &Path) -> bool {
+    Command::new(python)
+        .args(["-m", "pip", "--version"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+fn modified(path: &Path) -> Option<std::time::SystemTime> {
+    std::fs::metadata(path).and_then(|m| m.modified()).ok()
+}
+
+/// Whether the requirements must be (re)installed, given the stamp's and the file's
+/// contents and modification times.
+fn needs_install(
+    requirements: &str,
+    requirements_mtime: Option<std::time::SystemTime>,
+    stamp: Option<&str>,
+    stamp_mtime: Option<std::time::SystemTime>,
+) -> bool {
+    match (stamp, requirements_mtime, stamp_mtime) {
+        (None, _, _) => true,
+        (Some(s), _, _) if s != requirements => true,
+        (Some(_), Some(r), Some(s)) => r > s,
+        _ => false,
+    }
+}
+
+/// Creates `target/venv` if needed and installs the pinned requirements when they
+/// changed. Returns the venv's python.
+pub fn ensure_venv(project: &Project) -> Result<PathBuf, Failure> {
+    let dir = venv_dir(project);
+    let python = venv_python(project);
+    if python.exists() && !has_pip(&python) {
+        println!("{} is incomplete (no pip): recreating it", project.show(&dir));
+        std::fs::remove_dir_all(&dir)?;
+    }
+    if !python.exists() {
+        let base = base_python();
+        std::fs::create_dir_all(&project.target)?;
+        util::run(Command::new(&base).arg("-m").arg("venv").arg(&dir)).map_err(|f| {
+            Failure::new(format!(
+                "{}\n  could not create the Python venv: on Debian/Ubuntu install python3-venv \
+                 (`apt-get install python3-venv`), or point QUADBLAST_PYTHON at a Python 3.11 with venv",
+                f.message
+            ))
+        })?;
+        if !has_pip(&python) {
+            return Err(Failure::new(format!(
+                "{} has no pip: install python3-venv (it provides ensurepip) and run `cargo xtask venv` again",
+                project.show(&dir)
+            )));
+        }
+    }
+
+    let requirements_path = project.root.join(REQUIREMENTS);
+    let requirements = std::fs::read_to_string(&requirements_path)
+        .map_err(|e| Failure::new(format!("cannot read {REQUIREMENTS}: {e}")))?;
+    let stamp_path = dir.join(STAMP);
+    let stamp = std::fs::read_to_string(&stamp_path).ok();
+    if needs_install(
+        &requirements,
+        modified(&requirements_path),
+        stamp.as_deref(),
+        modified(&stamp_path),
+    ) {
+        // Remove the stamp first: an interrupted install must run again next time.
+        let _ = std::fs::remove_file(&stamp_path);
+        util::run(
+            Command::new(&python)
+                .args([
+                    "-m",
+                    "pip",
+                    "install",
+                    "--disable-pip-version-check",
+                    "--no-input",
+                    "--only-binary=:all:",
+                    "-r",
+                ])
+                .arg(&requirements_path)
+                .env("PIP_NO_INPUT", "1"),
+        )
+        .map_err(|f| {
+            Failure::new(format!(
+                "{}\n  pip could not install {REQUIREMENTS} into {} (it needs PyPI)",
+                f.message,
+                project.show(&dir)
+            ))
+        })?;
+        std::fs::write(&stamp_path, &requirements)?;
+        println!("venv ready: {} (requirements installed)", project.show(&dir));
+    } else {
+        println!("venv up to date: {}", project.show(&dir));
+    }
+    Ok(python)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::{Duration, SystemTime};
+
+    #[test]
+    fn install_decisions() {
+        let t0 = SystemTime::UNIX_EPOCH + Duration::from_secs(1_000_000);
+        let later = t0 + Duration::from_secs(10);
+        // No stamp: install.
+        assert!(needs_install("a==1", Some(t0), None, None));
+        // Same content, stamp newer: nothing to do.
+        assert!(!needs_install("a==1", Some(t0), Some("a==1"), Some(later)));
+        // Requirements edited after the stamp: install.
+        assert!(needs_install("a==1", Some(later), Some("a==1"), Some(t0)));
+        // Content differs, whatever the times: install.
+        assert!(needs_install("a==2", Some(t0), Some("a==1"), Some(later)));
+        // Times unknown, same content: nothing to do.
+        assert!(!needs_install("a==1", None, Some("a==1"), None));
+    }
+}
