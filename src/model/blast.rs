@@ -144,7 +144,7 @@ impl FrontSpeed {
     }
 }
 
-const CHEB_N: usize = 10;
+const CHEB_N: usize = 8;
 /// Mantissa bits kept in a piece key: 2^5 = 32 pieces per octave of distance.
 const KEY_SHIFT: u32 = 52 - 5;
 const SLOTS: usize = 64;
@@ -195,6 +195,19 @@ impl ArrivalTime {
     /// With the charge's W^(1/3), so that [`ArrivalTime::dewey`] can interpolate too.
     pub fn with_charge(front: FrontSpeed, t_det: f64, w13: f64) -> ArrivalTime {
         ArrivalTime { front, t_det, w13, rule: Rule::new(15), cache: RefCell::new(Box::new([EMPTY_PIECE; SLOTS])) }
+    }
+
+    /// Arrival time, front speed and Dewey's parameters at r from one piece lookup.
+    #[inline]
+    pub fn at_with_speed_and_dewey(&self, r: f64) -> (f64, f64, DeweyParams) {
+        if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
+            return (self.at(r), self.front.speed(r), self.dewey(r));
+        }
+        let (t, dt_dr, dewey) = self.with_piece(r, |p, x| {
+            let d = p.dewey_ok.then(|| DeweyParams { vs: clenshaw(&p.dewey[0], x), alpha: clenshaw(&p.dewey[1], x), beta: clenshaw(&p.dewey[2], x), a: clenshaw(&p.dewey[3], x) });
+            (clenshaw(&p.coeffs, x), clenshaw(&p.deriv, x) * p.inv_half, d)
+        });
+        (self.t_det + t, 1.0 / dt_dr, dewey.unwrap_or_else(|| DeweyParams::at(r / self.w13)))
     }
 
     /// Dewey's parameters at distance r (scaled distance r / W^(1/3)), from the piece's

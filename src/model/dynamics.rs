@@ -55,6 +55,15 @@ impl Blast {
         CentreBlast { ps, tau, c, ta }
     }
 
+    /// Blast quantities and the wind speed at a sphere centre distance d, from one lookup.
+    #[inline]
+    pub fn centre_and_wind(&self, d: f64, t: f64) -> (CentreBlast, f64) {
+        let (ps, tau) = self.law.at(d);
+        let (ta, c, dewey) = self.arrival.at_with_speed_and_dewey(d);
+        let wind = if self.wind_model == WindModel::None { 0.0 } else { dewey.speed(self.wind_model, self.sound_speed * (t - ta) / self.w13) };
+        (CentreBlast { ps, tau, c, ta }, wind)
+    }
+
     /// Wind speed along the ray at distance d, time t, given that it has started.
     #[inline]
     pub fn wind_speed(&self, d: f64, ta: f64, t: f64) -> f64 {
@@ -193,14 +202,15 @@ impl Model {
                 if !need_centre {
                     continue;
                 }
-                let b = blast.centre(d);
+                let with_wind = mode.wind[i] && !blast_only;
+                let (b, w) = if with_wind { blast.centre_and_wind(d, t) } else { (blast.centre(d), 0.0) };
                 let f = match blast.geometry {
                     WaveGeometry::Planar => sphere::planar_force(radius, &b, t, mode.phase[i]),
                     WaveGeometry::Spherical => sphere::spherical_force(d, radius, t, mode.phase[i], &blast.law, &blast.arrival, &blast.rule),
                 };
                 f_sphere[i] = f * e;
-                if mode.wind[i] && !blast_only {
-                    wind[i] = blast.wind_speed(d, b.ta, t) * e;
+                if with_wind {
+                    wind[i] = w * e;
                 }
             }
         }

@@ -89,13 +89,19 @@ pub struct Stepper<const N: usize, M> {
 /// y + h sum_{j < s} A[s][j] k_j: the argument of stage s (s = 12: the new solution).
 #[inline]
 fn stage_state<const N: usize>(y: &[f64; N], h: f64, k: &[[f64; N]; STAGES_EXT], s: usize) -> [f64; N] {
-    let mut ys = [0.0; N];
-    for i in 0..N {
-        let mut acc = 0.0;
-        for j in 0..s {
-            acc += A[s][j] * k[j][i];
+    // Stage by stage over whole vectors (vectorises; most of A is zero).
+    let mut acc = [0.0; N];
+    for j in 0..s {
+        let a = A[s][j];
+        if a != 0.0 {
+            for i in 0..N {
+                acc[i] += a * k[j][i];
+            }
         }
-        ys[i] = y[i] + h * acc;
+    }
+    let mut ys = *y;
+    for i in 0..N {
+        ys[i] += h * acc[i];
     }
     ys
 }
@@ -307,12 +313,19 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.cont[0][i] = delta;
             self.cont[1][i] = h * k[0][i] - delta;
             self.cont[2][i] = 2.0 * delta - h * (k[0][i] + k[12][i]);
-            for r in 0..4 {
-                let mut acc = 0.0;
-                for j in 0..STAGES_EXT {
-                    acc += D[r][j] * k[j][i];
+        }
+        for r in 0..4 {
+            let mut acc = [0.0; N];
+            for j in 0..STAGES_EXT {
+                let d = D[r][j];
+                if d != 0.0 {
+                    for i in 0..N {
+                        acc[i] += d * k[j][i];
+                    }
                 }
-                self.cont[3 + r][i] = h * acc;
+            }
+            for i in 0..N {
+                self.cont[3 + r][i] = h * acc[i];
             }
         }
         self.h_dense = h;
@@ -373,17 +386,19 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             let y_new = self.stages(sys, h, &mut k, &mode, true);
             // Error estimate (Hairer's stretched norm of the 5th- and 3rd-order estimators).
+            let (mut e5, mut b) = ([0.0; N], [0.0; N]);
+            for j in 0..STAGES {
+                let (ej, bj) = (E5[j], A[12][j]);
+                for i in 0..N {
+                    e5[i] += ej * k[j][i];
+                    b[i] += bj * k[j][i];
+                }
+            }
             let (mut err5, mut err3) = (0.0, 0.0);
             for i in 0..N {
                 let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
-                let mut e5 = 0.0;
-                let mut b = 0.0;
-                for j in 0..STAGES {
-                    e5 += E5[j] * k[j][i];
-                    b += A[12][j] * k[j][i];
-                }
-                let e3 = b - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i];
-                err5 += (e5 / sk).powi(2);
+                let e3 = b[i] - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i];
+                err5 += (e5[i] / sk).powi(2);
                 err3 += (e3 / sk).powi(2);
             }
             let deno = err5 + 0.01 * err3;
