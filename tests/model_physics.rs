@@ -120,6 +120,22 @@ fn convergence_and_step_independence() {
 }
 
 #[test]
+fn without_a_stop_time_the_step_sequence_ignores_the_host() {
+    let p = Parameters::default();
+    let go = |h: f64| {
+        let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, None).unwrap();
+        while sim.time() < 0.09 - 1e-12 {
+            sim.advance(h.min(0.09 - sim.time())).unwrap();
+        }
+        sim
+    };
+    let (a, b) = (go(1e-4), go(7.3e-4));
+    // The same internal steps: only the dense-output evaluation differs (at rounding level).
+    assert_close(&a, &b, 1e-12, 1e-15, "no stop time");
+    assert_eq!(a.stats().accepted, b.stats().accepted);
+}
+
+#[test]
 fn the_hardest_case_rotates_tens_of_degrees() {
     let sim = run(&on_ray(2.5, 90.0, 150.0), 1e-4, 0.09);
     let o = sim.outputs();

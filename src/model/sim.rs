@@ -289,7 +289,9 @@ impl Simulation {
                 return Err(ModelError::BadStep(format!("the step to t = {target} s passes the stop time {stop} s")));
             }
             Some(stop) => (target.min(stop), stop),
-            None => (target, target),
+            // No stop time: the steps run on past the target (its own sequence; the dense
+            // output serves the communication points).
+            None => (target, f64::INFINITY),
         };
         // Refuse at once what the step limits cannot reach within the budget.
         let finest = match self.params.solver {
