@@ -139,6 +139,18 @@ def thrust_signal(times, values):
     return np.array([(t, *v) for t, v in zip(times, values)], dtype=dtype)
 
 
+def fmpy_grid(t0, t_end, h):
+    """The communication points fmpy steps to: t0 + n h (n = 1, 2, ...) until t_end
+    (math.isclose), the last one clipped to t_end."""
+    t, n = t0, 0
+    while not (t > t_end or math.isclose(t, t_end)):
+        t = t0 + (n + 1) * h
+        if t > t_end and not math.isclose(t, t_end):
+            t = t_end
+        n += 1
+        yield t
+
+
 class Slave:
     """An FMU2Slave on the extracted FMU with a logger that records every message."""
 
@@ -182,17 +194,14 @@ class Slave:
             if values:
                 setter([vr[n] for n in values], list(values.values()))
 
-    def step_to(self, t_end, h):
-        """Steps on fmpy's grid t_n = t0 + n h until t_end (isclose)."""
-        t0 = self.t
-        n = 0
-        while not (self.t > t_end or math.isclose(self.t, t_end)):
-            nxt = t0 + (n + 1) * h
-            if nxt > t_end and not math.isclose(nxt, t_end):
-                nxt = t_end
+    def step_to(self, t_end, h, after_step=None):
+        """Steps on fmpy's grid t_n = t0 + n h until t_end (isclose), calling
+        after_step() after every step when given."""
+        for nxt in fmpy_grid(self.t, t_end, h):
             self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=nxt - self.t)
             self.t = nxt
-            n += 1
+            if after_step is not None:
+                after_step()
 
     def get(self, names, vr):
         return dict(zip(names, self.fmu.getReal([vr[n] for n in names])))

@@ -1,11 +1,10 @@
 """FMU state get/set/serialize/deserialize and reset, through fmpy's FMU2Slave (SPEC 8.4)."""
 
-import math
 
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from conftest import OUTPUTS, STOP, X0, Slave
+from conftest import OUTPUTS, STOP, X0, Slave, fmpy_grid
 
 H = 1e-4
 T_SNAPSHOT = 0.005  # just before the front arrives (5.19 ms): the hard part follows
@@ -14,15 +13,8 @@ T_SNAPSHOT = 0.005  # just before the front arrives (5.19 ms): the hard part fol
 def trajectory(slave, vr, t_end, h=H):
     """Outputs after every step on the grid from slave.t to t_end."""
     rows = []
-    t0, n = slave.t, 0
-    while not (slave.t > t_end or math.isclose(slave.t, t_end)):
-        nxt = t0 + (n + 1) * h
-        if nxt > t_end and not math.isclose(nxt, t_end):
-            nxt = t_end
-        slave.fmu.doStep(currentCommunicationPoint=slave.t, communicationStepSize=nxt - slave.t)
-        slave.t = nxt
-        n += 1
-        rows.append(tuple(slave.fmu.getReal([vr[o] for o in OUTPUTS])))
+    refs = [vr[o] for o in OUTPUTS]
+    slave.step_to(t_end, h, after_step=lambda: rows.append(tuple(slave.fmu.getReal(refs))))
     return rows
 
 
@@ -68,16 +60,11 @@ def test_serialized_state_continues_bit_for_bit_in_another_instance(unzipdir, md
 
         # Continue both, interleaved step by step.
         rows_a, rows_b = [], []
-        t0, n = a.t, 0
-        while not (a.t > STOP or math.isclose(a.t, STOP)):
-            nxt = t0 + (n + 1) * H
-            if nxt > STOP and not math.isclose(nxt, STOP):
-                nxt = STOP
+        for nxt in fmpy_grid(a.t, STOP, H):
             for s, rows in ((a, rows_a), (b, rows_b)):
                 s.fmu.doStep(currentCommunicationPoint=s.t, communicationStepSize=nxt - s.t)
                 s.t = nxt
                 rows.append(tuple(s.fmu.getReal([vr[o] for o in OUTPUTS])))
-            n += 1
     finally:
         a.close()
         b.close()

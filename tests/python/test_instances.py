@@ -1,24 +1,18 @@
 """Any number of instances in one process, no shared state (SPEC 8.4)."""
 
-import math
 import threading
 
 import pytest
 
-from conftest import OUTPUTS, STOP, Slave
+from conftest import OUTPUTS, STOP, Slave, fmpy_grid
 
 H = 1e-4
 
 
 def grid(t_end, h=H):
-    t, n, out = 0.0, 0, []
-    while not (t > t_end or math.isclose(t, t_end)):
-        nxt = (n + 1) * h
-        if nxt > t_end and not math.isclose(nxt, t_end):
-            nxt = t_end
-        out.append((t, nxt - t))
-        t, n = nxt, n + 1
-    return out
+    """(communication point, step size) pairs of fmpy's grid from 0."""
+    points = [0.0, *fmpy_grid(0.0, t_end, h)]
+    return [(t, nxt - t) for t, nxt in zip(points, points[1:])]
 
 
 def run_alone(unzipdir, md, vr, reals=None):
