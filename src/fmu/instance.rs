@@ -831,6 +831,27 @@ impl Instance {
         }
     }
 
+    /// The checking pass of the fmi2Set* functions: every reference known in `space` and
+    /// settable now, and every value acceptable to `check` (which names what is wrong).
+    /// The setters change nothing unless all pass (all or nothing).
+    fn validate_set<T: Copy>(
+        &self,
+        func: Func,
+        space: Space,
+        vr: &[u32],
+        values: &[T],
+        check: impl Fn(&Var, u32, T) -> Option<String>,
+    ) -> Result<(), Status> {
+        for (&r, &x) in vr.iter().zip(values) {
+            let v = self.lookup(func, r, space)?;
+            self.check_settable(func, v)?;
+            if let Some(message) = check(v, r, x) {
+                return Err(self.fail(func, &message));
+            }
+        }
+        Ok(())
+    }
+
     fn check_settable(&self, func: Func, v: &Var) -> Result<(), Status> {
         use fmu_build::Causality;
         match v.causality {
@@ -962,20 +983,12 @@ impl Instance {
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
-        for (&r, &x) in vr.iter().zip(values) {
-            let v = match self.lookup(func, r, Space::Real) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(func, v) {
-                return s;
-            }
-            if matches!(v.access, Access::Input(_)) && !x.is_finite() {
-                return self.fail(
-                    func,
-                    &format!("input {} (value reference {r}) = {x}: an input must be a finite number", v.name),
-                );
-            }
+        let checked = self.validate_set(func, Space::Real, vr, values, |v, r, x: f64| {
+            (matches!(v.access, Access::Input(_)) && !x.is_finite())
+                .then(|| format!("input {} (value reference {r}) = {x}: an input must be a finite number", v.name))
+        });
+        if let Err(s) = checked {
+            return s;
         }
         for (&r, &x) in vr.iter().zip(values) {
             match variables::by_value_reference(r).map(|v| v.access) {
@@ -999,27 +1012,13 @@ impl Instance {
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
-        for (&r, &x) in vr.iter().zip(values) {
-            let v = match self.lookup(func, r, Space::Integer) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(func, v) {
-                return s;
-            }
-            if let Some(ty) = v.enum_type() {
-                if ty.item_name(x).is_none() {
-                    return self.fail(
-                        func,
-                        &format!(
-                            "{} (value reference {r}) = {x} is not an item of enumeration {} ({})",
-                            v.name,
-                            ty.name,
-                            ty.items_text()
-                        ),
-                    );
-                }
-            }
+        let checked = self.validate_set(func, Space::Integer, vr, values, |v, r, x: i32| {
+            v.enum_type().filter(|ty| ty.item_name(x).is_none()).map(|ty| {
+                format!("{} (value reference {r}) = {x} is not an item of enumeration {} ({})", v.name, ty.name, ty.items_text())
+            })
+        });
+        if let Err(s) = checked {
+            return s;
         }
         for (&r, &x) in vr.iter().zip(values) {
             match variables::by_value_reference(r).map(|v| v.access) {
@@ -1043,14 +1042,8 @@ impl Instance {
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
-        for &r in vr {
-            let v = match self.lookup(func, r, Space::Boolean) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(func, v) {
-                return s;
-            }
+        if let Err(s) = self.validate_set(func, Space::Boolean, vr, values, |_, _, _: i32| None) {
+            return s;
         }
         for (&r, &x) in vr.iter().zip(values) {
             match variables::by_value_reference(r).map(|v| v.access) {
