@@ -198,6 +198,9 @@ pub fn build_fmu(project: &Project) -> Result<PathBuf, Failure> {
             quadblast::variables::documentation_html().into_bytes(),
         )
         .map_err(Failure::new)?;
+    for (path, bytes) in crate::users::fmu_extras(project)? {
+        archive.add_file(&path, bytes).map_err(Failure::new)?;
+    }
 
     let out_dir = project.target.join("fmu");
     std::fs::create_dir_all(&out_dir)?;

@@ -15,7 +15,10 @@
 
 mod bench;
 mod fmu;
+mod platforms;
 mod reference;
+mod robustness;
+mod users;
 mod util;
 mod venv;
 
@@ -37,10 +40,15 @@ commands:
   reference  write target/fmu/reference.json (the model crate run directly; used by `test`)
 ";
 
+/// The usage text: the commands above plus those each area module adds.
+fn usage() -> String {
+    [USAGE, robustness::USAGE, platforms::USAGE, users::USAGE].concat()
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(command) = args.first() else {
-        eprint!("{USAGE}");
+        eprint!("{}", usage());
         return ExitCode::from(2);
     };
     let project = Project::locate();
@@ -52,13 +60,19 @@ fn main() -> ExitCode {
         "test" => test(&project),
         "bench" => bench::bench(&project),
         "reference" => reference::write_reference(&project).map(|_| ()),
+        "fuzz" => robustness::fuzz(&project, &args[1..]),
+        "leaks" => robustness::leaks(&project, &args[1..]),
+        "merge" => platforms::merge(&project, &args[1..]),
+        "example" => users::example(&project, &args[1..]),
+        "sweep" => users::sweep(&project, &args[1..]),
+        "crosscheck" => users::crosscheck(&project, &args[1..]),
         "help" | "-h" | "--help" => {
-            print!("{USAGE}");
+            print!("{}", usage());
             Ok(())
         }
         other => {
             eprintln!("xtask: unknown command \"{other}\"\n");
-            eprint!("{USAGE}");
+            eprint!("{}", usage());
             return ExitCode::from(2);
         }
     };
@@ -91,7 +105,7 @@ fn demo(project: &Project) -> Result<(), Failure> {
 
 /// `cargo xtask test`: each stage under a banner; the first failure stops the run.
 fn test(project: &Project) -> Result<(), Failure> {
-    util::banner("stage 1/4: cargo test --release --workspace");
+    util::banner("stage 1/7: cargo test --release --workspace");
     util::run(
         project
             .cargo()
@@ -99,15 +113,15 @@ fn test(project: &Project) -> Result<(), Failure> {
             .current_dir(&project.root),
     )?;
 
-    util::banner("stage 2/4: cargo xtask fmu, then the FMU in a Rust host (fmi crate)");
+    util::banner("stage 2/7: cargo xtask fmu, then the FMU in a Rust host (fmi crate)");
     let fmu = fmu::build_fmu(project)?;
     let reference = reference::write_reference(project)?;
     bench::importer_check(&fmu)?;
 
-    util::banner("stage 3/4: cargo xtask venv");
+    util::banner("stage 3/7: cargo xtask venv");
     let python = venv::ensure_venv(project)?;
 
-    util::banner("stage 4/4: pytest tests/python");
+    util::banner("stage 4/7: pytest tests/python");
     let mut cmd = std::process::Command::new(&python);
     cmd.args(["-m", "pytest", "tests/python", "-q"])
         .env("QUADBLAST_FMU", &fmu)
@@ -115,6 +129,15 @@ fn test(project: &Project) -> Result<(), Failure> {
         .env("MPLBACKEND", "Agg")
         .current_dir(&project.root);
     util::run(&mut cmd)?;
+
+    util::banner("stage 5/7: robustness (call fuzzing, leaks, threads)");
+    robustness::ci_stage(project, &fmu)?;
+
+    util::banner("stage 6/7: platform binaries (win64, glibc 2.17)");
+    platforms::ci_stage(project, &fmu)?;
+
+    util::banner("stage 7/7: user commands (example, sweep, crosscheck)");
+    users::ci_stage(project, &fmu, &python)?;
     println!("\nxtask test: all stages passed");
     Ok(())
 }
