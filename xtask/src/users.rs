@@ -2,6 +2,7 @@
 //! the files inside the FMU beyond model description and binaries).
 //! Owned by the users work; `main.rs` only dispatches here.
 
+pub mod crosscheck;
 pub mod sweep;
 
 use crate::util::{self, Failure, Project};
@@ -82,15 +83,90 @@ pub fn sweep(project: &Project, args: &[String]) -> Result<(), Failure> {
     util::run(&mut cmd)
 }
 
+/// The cross-check folder of one scenario:
+/// `<root>/2.0/cs/<platform>/QuadBlast/<version>/<scenario>/`.
+fn crosscheck_dir(root: &Path, scenario: &str) -> Result<PathBuf, Failure> {
+    let platform = fmu_build::Platform::host()
+        .ok_or_else(|| Failure::new("this host has no FMI 2.0 platform folder"))?;
+    Ok(root
+        .join("2.0")
+        .join("cs")
+        .join(platform.folder())
+        .join("QuadBlast")
+        .join(env!("CARGO_PKG_VERSION"))
+        .join(scenario))
+}
+
+/// Writes the cross-check folders of both scenarios under `root` (the FMU copied in as
+/// `<scenario>.fmu`, as the rules name it) and validates them with fmpy. Returns the
+/// validator's JSON report.
+fn write_and_validate_crosscheck(
+    project: &Project,
+    fmu: &Path,
+    python: &Path,
+    root: &Path,
+) -> Result<serde_json::Value, Failure> {
+    let mut dirs = Vec::new();
+    for scenario in [crosscheck::default_scenario(), crosscheck::thrust_scenario()] {
+        let dir = crosscheck_dir(root, scenario.name)?;
+        create_dir(&dir)?;
+        std::fs::copy(fmu, dir.join(format!("{}.fmu", scenario.name)))
+            .map_err(|e| Failure::new(format!("cannot copy {} into {}: {e}", fmu.display(), dir.display())))?;
+        for (name, text) in scenario.files()? {
+            std::fs::write(dir.join(&name), text)?;
+        }
+        std::fs::write(dir.join("ReadMe.txt"), format!("{}: {}\n", scenario.name, scenario.description))?;
+        println!("wrote {} ({}_ref.csv, _in.csv, _ref.opt, .fmu)", project.show(&dir), scenario.name);
+        dirs.push(dir);
+    }
+    let report = root.join("validation.json");
+    util::banner("crosscheck: fmpy's cross-check validator and a simulation of each folder");
+    let mut cmd = python_script(project, python, "crosscheck_validate.py");
+    cmd.arg("--json").arg(&report).args(&dirs);
+    util::run(&mut cmd)?;
+    let text = std::fs::read_to_string(&report)?;
+    serde_json::from_str(&text).map_err(|e| Failure::new(format!("{}: {e}", report.display())))
+}
+
 /// `cargo xtask crosscheck`
-pub fn crosscheck(_project: &Project, _args: &[String]) -> Result<(), Failure> {
-    Err(Failure::new("crosscheck: not built yet"))
+pub fn crosscheck(project: &Project, args: &[String]) -> Result<(), Failure> {
+    if !args.is_empty() {
+        return Err(Failure::new("crosscheck: takes no arguments"));
+    }
+    let fmu = fmu::build_fmu(project)?;
+    let python = venv::ensure_venv(project)?;
+    let root = project.target.join("crosscheck");
+    write_and_validate_crosscheck(project, &fmu, &python, &root)?;
+    println!("crosscheck: both folders pass fmpy's validator ({})", project.show(&root));
+    Ok(())
 }
 
 /// Files the FMU archive carries besides the model description, the binaries and
-/// `documentation/index.html`: (path inside the archive, bytes).
+/// `documentation/index.html`: (path inside the archive, bytes). The reference result
+/// of the default experiment (the model crate run directly) in the cross-check layout,
+/// under `extra/reference/`.
 pub fn fmu_extras(_project: &Project) -> Result<Vec<(String, Vec<u8>)>, Failure> {
-    Ok(Vec::new())
+    let scenario = crosscheck::default_scenario();
+    let mut files: Vec<(String, Vec<u8>)> = scenario
+        .files()?
+        .into_iter()
+        .map(|(name, text)| (format!("extra/reference/{name}"), text.into_bytes()))
+        .collect();
+    files.push((
+        "extra/reference/README.txt".to_string(),
+        format!(
+            "Reference result of the QuadBlast FMU's {}.\n\
+             {}_ref.csv: time and all 37 outputs (SI units) at every communication point, computed by the \
+             model crate directly (no FMI); an FMU run on the same grid equals it to about 1e-12 relative.\n\
+             {}_ref.opt: StartTime, StopTime, StepSize (communication step) and RelTol (the FMU's default \
+             solver_tolerance; the run passes no tolerance).\n\
+             {}_in.csv: the inputs thrust_1..4 (linear between rows).\n\
+             All parameters at their start values.\n",
+            scenario.description, scenario.name, scenario.name, scenario.name
+        )
+        .into_bytes(),
+    ));
+    Ok(files)
 }
 
 /// The checks `cargo xtask test` runs for these commands (bounded for CI).
