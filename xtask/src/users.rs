@@ -161,6 +161,8 @@ pub fn fmu_extras(_project: &Project) -> Result<Vec<(String, Vec<u8>)>, Failure>
              {}_ref.opt: StartTime, StopTime, StepSize (communication step) and RelTol (the FMU's default \
              solver_tolerance; the run passes no tolerance).\n\
              {}_in.csv: the inputs thrust_1..4 (linear between rows).\n\
+             Outputs that stay below 1e-12 in magnitude over the whole run (zero by symmetry) are written \
+             as exact zeros instead of their rounding noise.\n\
              All parameters at their start values.\n",
             scenario.description, scenario.name, scenario.name, scenario.name
         )
