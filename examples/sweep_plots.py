@@ -128,10 +128,14 @@ def figure_12(cols, name, out):
     quantities = [("peak_blast_force", "peak blast force", "N"),
                   ("peak_blast_moment", "peak blast moment", "N·m"),
                   ("blast_impulse", "blast impulse magnitude |J| at 90 ms", "N·s")]
+    vary = [(n, i) for n, i in (("W", 2), ("C_D", 3), ("rho", 4)) if len({c[i] for c in combos}) > 1]
     ylabels = []
     for combo in combos:
         k = PAPER_CASES.get((round(combo[0], 9), round(combo[1], 9)))
-        ylabels.append(f"{k}: ({combo[0]:g}°, {combo[1]:g}°)" if k else f"({combo[0]:g}°, {combo[1]:g}°)")
+        text = f"{k}: ({combo[0]:g}°, {combo[1]:g}°)" if k else f"({combo[0]:g}°, {combo[1]:g}°)"
+        for n, i in vary:
+            text += f", {n} = {combo[i]:g}"
+        ylabels.append(text)
     for ax, (key, title, unit) in zip(axes, quantities):
         grid = np.full((len(combos), len(d0s)), np.nan)
         for i, k in enumerate(keys):
@@ -154,7 +158,7 @@ def figure_12(cols, name, out):
         ax.set_xticks(range(len(d0s)), [f"{d:g}" for d in d0s])
         ax.set_yticks(range(len(combos)), ylabels)
         ax.set_xlabel("stand-off d0 [m]")
-        ax.set_ylabel("case: (θ_B, φ_B)")
+        ax.set_ylabel("case: (θ_B, φ_B)" + "".join(f", {n}" for n, _ in vary))
         ax.set_title(f"{title} [{unit}]")
         fig.colorbar(im, ax=ax, label=f"{key} [{unit}] (log scale)")
     fig.suptitle(f"Peak blast loads over (d0, angle case), {fixed_text(cols, ['W', 'C_D', 'rho'])} "
