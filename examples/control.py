@@ -318,8 +318,8 @@ def plot(results, all_runs, path):
                                f"within 0.1 m / 2° from {settle_text(nominal['settling_time_s'])} after detonation")
         axes[0, col].set_ylabel("position - hover point [m] (NED)")
         axes[0, col].axhspan(-POS_BOUND, POS_BOUND, color="0.85", zorder=0)
-        axes[1, col].set_title(f"attitude (max attitude error {nominal['max_attitude_error_deg']:.1f}°, "
-                               f"peak rate {nominal['max_body_rate_deg_s']:.0f} deg/s)")
+        axes[1, col].set_title(f"attitude: nominal max {nominal['max_attitude_error_deg']:.1f}° from level "
+                               f"(commanded tilt\nlimit 60°), peak body rate {nominal['max_body_rate_deg_s']:.0f} deg/s")
         axes[1, col].set_ylabel("Euler angles [deg]")
         axes[1, col].axhspan(-ATT_BOUND, ATT_BOUND, color="0.85", zorder=0)
         axes[2, col].set_title("nominal gains: thrust commands (500 Hz, in [0, T_max = 100 N])")
@@ -343,7 +343,7 @@ def plot(results, all_runs, path):
                               transform=axes[r, col].get_xaxis_transform(), va="top", fontsize=8)
         for r in range(5):
             axes[r, col].grid(alpha=0.3)
-            axes[r, col].legend(fontsize=7, ncol=2, loc="lower right" if r < 2 else "upper right")
+            axes[r, col].legend(fontsize=7, ncol=2, loc="upper right", framealpha=0.9)
     fig.suptitle("QuadBlast FMU in closed loop (fmpy FMU2Slave, 500 Hz cascaded controller): 10 kg TNT at the origin, "
                  "t_det = 1 s, case 1 ray (θ_B 90°, φ_B 150°)\nsoft and stiff gains replayed from the FMU state "
                  "saved at t = 1 s (fmi2GetFMUstate / fmi2SetFMUstate); grey bands: 0.1 m and 2° bounds",
