@@ -15,6 +15,9 @@ use quadblast::model::{Parameters, Simulation};
 /// SPEC 6's absolute comparison floor is 1e-9, the noise is about 1e-16).
 pub const NOISE_FLOOR: f64 = 1e-12;
 
+/// One communication point: time and the 37 outputs.
+pub type Sample = (f64, Vec<f64>);
+
 /// A cross-check scenario: default parameters, inputs as a piecewise-linear table.
 pub struct Scenario {
     pub name: &'static str,
@@ -87,7 +90,7 @@ impl Scenario {
 
     /// The model crate on fmpy's grid, inputs set at each communication point before
     /// the step (as fmpy's simulate_fmu does): (times, rows of the 37 outputs).
-    pub fn run(&self) -> Result<(Vec<&'static str>, Vec<(f64, Vec<f64>)>), Failure> {
+    pub fn run(&self) -> Result<(Vec<&'static str>, Vec<Sample>), Failure> {
         let err = |e: quadblast::model::ModelError| Failure::new(format!("{}: model run: {e}", self.name));
         let mut sim =
             Simulation::new(&Parameters::default(), 0.0, self.input_at(0.0), None, Some(self.stop_time)).map_err(err)?;

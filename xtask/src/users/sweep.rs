@@ -389,7 +389,8 @@ pub fn run_grid(fmu: &Path, grid: &Grid, threads: usize, progress: bool) -> Resu
         })
         .collect::<Result<_, _>>()?;
     let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<Vec<f64>, Failure>>>> = Mutex::new((0..n).map(|_| None).collect());
+    type Slot = Option<Result<Vec<f64>, Failure>>;
+    let results: Mutex<Vec<Slot>> = Mutex::new((0..n).map(|_| None).collect());
     let start = Instant::now();
     std::thread::scope(|s| {
         for import in &imports {
