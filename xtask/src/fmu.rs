@@ -161,37 +161,44 @@ pub fn bless(project: &Project) -> Result<(), Failure> {
     Ok(())
 }
 
-/// `cargo xtask fmu`: release build, then `target/fmu/QuadBlast.fmu`. Returns its path.
+/// `cargo xtask fmu`: release builds (linux64 for glibc 2.17 and win64 where the tools
+/// are, see [`crate::platforms::build_binaries`]), then `target/fmu/QuadBlast.fmu`.
+/// Returns its path.
 pub fn build_fmu(project: &Project) -> Result<PathBuf, Failure> {
     let xml = check_model_description(project)?;
     let platform = Platform::host().ok_or_else(|| {
         Failure::new("this host has no FMI 2.0 binaries/ folder (linux64, win64, darwin64, linux32, win32)")
     })?;
 
-    util::run(
-        project
-            .cargo()
-            .args(["build", "--release", "-p", "quadblast", "--lib"]),
-    )?;
-    let lib = project.target.join("release").join(cdylib_name(platform));
-    let binary = std::fs::read(&lib)
-        .map_err(|e| Failure::new(format!("cannot read the built library {}: {e}", lib.display())))?;
-    let names = fmi2_strings(&binary);
-    let missing: Vec<&str> = FMI2_CS_FUNCTIONS
-        .iter()
-        .copied()
-        .filter(|name| !names.contains(name.as_bytes()))
-        .collect();
-    if !missing.is_empty() {
-        return Err(Failure::new(format!(
-            "{} does not contain the FMI 2.0 function name(s) {}: is src/fmu/ffi.rs complete?",
-            project.show(&lib),
-            missing.join(", ")
-        )));
-    }
+    let guid = fmu_build::parse_guid(&xml)
+        .ok_or_else(|| Failure::new(format!("{MODEL_DESCRIPTION_PATH} has no guid attribute")))?;
+    let built = crate::platforms::build_binaries(project, platform, cdylib_name(platform))?;
 
     let mut archive = FmuArchive::new(xml.clone());
-    archive.add_binary(platform, MODEL_IDENTIFIER, binary);
+    for b in &built {
+        let names = fmi2_strings(&b.bytes);
+        let missing: Vec<&str> = FMI2_CS_FUNCTIONS
+            .iter()
+            .copied()
+            .filter(|name| !names.contains(name.as_bytes()))
+            .collect();
+        if !missing.is_empty() {
+            return Err(Failure::new(format!(
+                "the {} binary does not contain the FMI 2.0 function name(s) {}: is src/fmu/ffi.rs complete?",
+                b.platform,
+                missing.join(", ")
+            )));
+        }
+        // fmi2Instantiate compares the host's GUID with the one compiled in: every
+        // binary must carry the model description's.
+        if !contains_bytes(&b.bytes, guid.as_bytes()) {
+            return Err(Failure::new(format!(
+                "the {} binary does not contain the GUID {guid} of {MODEL_DESCRIPTION_PATH}: it was built from other sources",
+                b.platform
+            )));
+        }
+        archive.add_binary(b.platform, MODEL_IDENTIFIER, b.bytes.clone());
+    }
     archive
         .add_file(
             "documentation/index.html",
@@ -209,16 +216,23 @@ pub fn build_fmu(project: &Project) -> Result<PathBuf, Failure> {
         .write_to(&out)
         .map_err(|e| Failure::new(format!("cannot write {}: {e}", out.display())))?;
     let size = std::fs::metadata(&out)?.len();
-    let guid = fmu_build::parse_guid(&xml).unwrap_or_else(|| "(none)".into());
+    let folders: Vec<String> = built
+        .iter()
+        .map(|b| format!("binaries/{}/{MODEL_IDENTIFIER}.{}", b.platform.folder(), b.platform.extension()))
+        .collect();
     println!(
-        "wrote {} ({}, {size} bytes; {} entries incl. binaries/{}/{MODEL_IDENTIFIER}.{}, guid {guid})",
+        "wrote {} ({}, {size} bytes; {} entries incl. {}; guid {guid} in every binary)",
         out.display(),
         util::size_text(size),
         archive.entry_names().len(),
-        platform.folder(),
-        platform.extension()
+        folders.join(", ")
     );
     Ok(out)
+}
+
+/// Whether `needle` occurs in `haystack`.
+fn contains_bytes(haystack: &[u8], needle: &[u8]) -> bool {
+    !needle.is_empty() && haystack.windows(needle.len()).any(|w| w == needle)
 }
 
 /// The NUL-terminated strings in `binary` that start with "fmi2" (the dynamic symbol
@@ -266,6 +280,13 @@ mod tests {
         assert!(contains_symbol_name(bin, "fmi2GetReal"));
         assert!(!contains_symbol_name(bin, "fmi2Reset"));
         assert!(!contains_symbol_name(bin, "fmi2Do"));
+    }
+
+    #[test]
+    fn byte_search() {
+        assert!(contains_bytes(b"ab{guid}cd", b"{guid}"));
+        assert!(!contains_bytes(b"ab{gui", b"{guid}"));
+        assert!(!contains_bytes(b"abc", b""));
     }
 
     #[test]
