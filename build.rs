@@ -12,6 +12,8 @@
 //! * Windows (mingw ld): rustc's `.def` export list is filtered by the linker wrapper
 //!   of `cargo xtask fmu` (xtask/src/platforms/pe_link.rs), since ld merges `.def` files.
 //!
+//! The win64 DLL is linked with `--strip-all` (its COFF symbol table is of no use to a host).
+//!
 //! `tests/fmi_exports.rs` and `cargo xtask test` (platforms stage) check the lists.
 use std::path::PathBuf;
 
@@ -19,6 +21,11 @@ fn main() {
     let target = std::env::var("TARGET").unwrap_or_default();
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-env-changed=CARGO_ZIGBUILD_TARGET");
+    if target.contains("windows-gnu") {
+        // rustc keeps the COFF symbol table (only debug info is stripped): 0.47 MiB of
+        // the 2.26 MiB DLL that no FMI host uses.
+        println!("cargo:rustc-cdylib-link-arg=-Wl,--strip-all");
+    }
     if !target.contains("linux") {
         return;
     }
