@@ -8,7 +8,7 @@ use std::process::Command;
 
 /// Pinned PyPI packages for the glibc 2.17 build: zig (as C toolchain and linker,
 /// with glibc 2.17 stubs) and cargo-zigbuild (drives cargo with it).
-/// zig 0.15 breaks cargo-zigbuild 0.24's bindgen setup; 0.14.1 works.
+/// Tested together: zig 0.14.1 with cargo-zigbuild 0.24.1 (see [`Zig::bindgen_args`]).
 pub const ZIG_PINS: [&str; 2] = ["ziglang==0.14.1", "cargo-zigbuild==0.24.1"];
 
 /// The Rust target of the win64 binary.
