@@ -11,7 +11,7 @@
 //! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
 //! bit-identical.
 
-use super::tableau::{A, BHH, C, D, E5, STAGES, STAGES_EXT};
+use super::tableau::{dp5, A, BHH, C, D, E5, STAGES, STAGES_EXT};
 
 /// Maximum number of event functions.
 pub const MAX_EVENTS: usize = 32;
@@ -55,7 +55,13 @@ pub struct Stats {
     pub accepted: u64,
     pub rejected: u64,
     pub events: u64,
+    /// Accepted steps taken with the 5th-order pair (see [`Stepper::step_with`]).
+    pub low_order_steps: u64,
 }
+
+/// After a failed attempt with the 5th-order pair, steps to wait before the next one
+/// (doubling with each consecutive failure, up to this many).
+const LOW_ORDER_MAX_WAIT: u32 = 8;
 
 /// The last accepted step [t0, t1] with its dense output, and the integrator state.
 #[derive(Debug, Clone)]
@@ -83,6 +89,10 @@ pub struct Stepper<const N: usize, M> {
     g1: [f64; MAX_EVENTS],
     fired_at_t1: u32,
     fired_sign: u32,
+    /// Steps to wait before the next attempt with the 5th-order pair, and the number of
+    /// consecutive failed attempts.
+    low_wait: u32,
+    low_misses: u32,
     pub stats: Stats,
 }
 
@@ -135,6 +145,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             g1: [f64::NAN; MAX_EVENTS],
             fired_at_t1: 0,
             fired_sign: 0,
+            low_wait: 0,
+            low_misses: 0,
             stats: Stats::default(),
         };
         s.refresh_events(sys);
@@ -193,10 +205,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.f64s(&self.g1);
         w.u32(self.fired_at_t1);
         w.u32(self.fired_sign);
+        w.u32(self.low_wait);
+        w.u32(self.low_misses);
         w.u64(self.stats.rhs_evaluations);
         w.u64(self.stats.accepted);
         w.u64(self.stats.rejected);
         w.u64(self.stats.events);
+        w.u64(self.stats.low_order_steps);
     }
 
     pub fn decode(r: &mut super::codec::Reader, get_mode: impl Fn(&mut super::codec::Reader) -> Result<M, String>) -> Result<Self, String> {
@@ -225,7 +240,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let g1 = r.f64_array::<MAX_EVENTS>()?;
         let fired_at_t1 = r.u32()?;
         let fired_sign = r.u32()?;
-        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()? };
+        let low_wait = r.u32()?;
+        let low_misses = r.u32()?;
+        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()? };
+        if low_wait > LOW_ORDER_MAX_WAIT {
+            return Err(format!("low-order wait {low_wait} is more than {LOW_ORDER_MAX_WAIT}"));
+        }
         if !(t0.is_finite() && t1.is_finite() && t1 >= t0 && h.is_finite() && h > 0.0) {
             return Err("integrator times or step out of range".into());
         }
@@ -236,7 +256,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if dense_ready && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12)) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, f1, f1_ready, h, g1, fired_at_t1, fired_sign, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, f1, f1_ready, h, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly).
@@ -271,8 +291,16 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
 
     /// Take one step, never past `t_limit`.
     pub fn step<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64) -> Result<(), StepError> {
+        self.step_with(sys, t_limit, false)
+    }
+
+    /// Take one step, never past `t_limit`. With `low_order_ok` (the caller needs no more
+    /// than a 4th-order dense output on this step: e.g. no load maximum can lie in it),
+    /// the adaptive method first tries the cheaper 5th-order pair DOPRI5 when the step is
+    /// limited by `max_step` rather than by the error; see [`Stepper::try_low_order`].
+    pub fn step_with<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64, low_order_ok: bool) -> Result<(), StepError> {
         match self.method {
-            Method::Adaptive { rtol, atol, max_step } => self.step_adaptive(sys, t_limit, rtol, atol, max_step),
+            Method::Adaptive { rtol, atol, max_step } => self.step_adaptive(sys, t_limit, rtol, atol, max_step, low_order_ok),
             Method::Fixed { step } => self.step_fixed(sys, t_limit, step),
         }
     }
@@ -364,7 +392,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         Ok(())
     }
 
-    fn step_adaptive<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64, rtol: f64, atol: f64, max_step: f64) -> Result<(), StepError> {
+    #[allow(clippy::too_many_arguments)]
+    fn step_adaptive<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64, rtol: f64, atol: f64, max_step: f64, low_order_ok: bool) -> Result<(), StepError> {
         let t = self.t1;
         let y = self.y1;
         let mode = self.mode;
@@ -373,6 +402,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.first_stage(sys, &mut k0);
         k[0] = k0;
         let mut rejected_before = false;
+        // The 5th-order pair only where the step size controller asks for max_step or
+        // more, i.e. DOP853 would take max_step with error to spare.
+        let mut try_low = low_order_ok && self.h >= max_step;
+        if try_low && self.low_wait > 0 {
+            self.low_wait -= 1;
+            try_low = false;
+        }
         loop {
             let mut h = self.h.min(max_step);
             let remaining = t_limit - t;
@@ -383,6 +419,17 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             if h.is_nan() || h <= 16.0 * f64::EPSILON * t.abs().max(1e-300) {
                 return Err(StepError::StepTooSmall { t, h });
+            }
+            if try_low {
+                try_low = false;
+                let t_new = if lands { t_limit } else { t + h };
+                if self.try_low_order(sys, t_new, h, k0, mode, rtol, atol) {
+                    self.low_misses = 0;
+                    return Ok(());
+                }
+                // DOP853 takes this step; wait 1, 2, 4, ... steps before the next attempt.
+                self.low_misses = (self.low_misses + 1).min(8);
+                self.low_wait = (1u32 << (self.low_misses - 1)).min(LOW_ORDER_MAX_WAIT);
             }
             let y_new = self.stages(sys, h, &mut k, &mode, true);
             // Error estimate (Hairer's stretched norm of the 5th- and 3rd-order estimators).
@@ -434,12 +481,101 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
     }
 
+    /// One step of DOPRI5 from (t1, y1) to t_new = t1 + h (k0 = f(t1, y1)), committed
+    /// when its error estimate meets the tolerance and no event function changes sign
+    /// on it (an event is located on DOP853's 7th-order dense output instead, since
+    /// the state there becomes the solution). Returns whether the step was taken.
+    ///
+    /// Why: with the default max_step (1e-3 s, SPEC 6) most steps of a run are limited by
+    /// max_step, not by the error: before the front arrives and long after the pulse,
+    /// where DOP853's error estimate is 1e-3..1e-20 of the tolerance. There DOPRI5 at
+    /// the same step meets the same tolerance with 6 evaluations instead of 15.
     #[allow(clippy::too_many_arguments)]
-    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
+    fn try_low_order<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> bool {
+        let t = self.t1;
+        let y = self.y1;
+        let mut k = [[0.0; N]; dp5::STAGES];
+        k[0] = k0;
+        let mut y_new = y;
+        for s in 1..dp5::STAGES {
+            let mut acc = [0.0; N];
+            for j in 0..s {
+                let a = dp5::A[s][j];
+                if a != 0.0 {
+                    for i in 0..N {
+                        acc[i] += a * k[j][i];
+                    }
+                }
+            }
+            let mut ys = y;
+            for i in 0..N {
+                ys[i] += h * acc[i];
+            }
+            // The last stage is f at the new point (row 6 of A holds the weights).
+            let ts = if s == dp5::STAGES - 1 { t_new } else { t + dp5::C[s] * h };
+            sys.rhs(ts, &ys, &mode, &mut k[s]);
+            if s == dp5::STAGES - 1 {
+                y_new = ys;
+            }
+        }
+        self.stats.rhs_evaluations += (dp5::STAGES - 1) as u64;
+        let mut err = 0.0;
+        for i in 0..N {
+            let mut e = 0.0;
+            for j in 0..dp5::STAGES {
+                e += dp5::E[j] * k[j][i];
+            }
+            let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+            err += (h * e / sk).powi(2);
+        }
+        let err = (err / N as f64).sqrt();
+        if !(err <= 1.0) || y_new.iter().any(|v| !v.is_finite()) {
+            return false;
+        }
+        let (g_new, _, any) = self.crossings(sys, t_new, &y_new, &mode);
+        if any {
+            return false;
+        }
+        let last = dp5::STAGES - 1;
+        for i in 0..N {
+            let delta = y_new[i] - y[i];
+            let mut d = 0.0;
+            for j in 0..dp5::STAGES {
+                d += dp5::D[j] * k[j][i];
+            }
+            // The same nested form as DOP853's dense output, with its last three terms zero.
+            self.cont[0][i] = delta;
+            self.cont[1][i] = h * k[0][i] - delta;
+            self.cont[2][i] = 2.0 * delta - h * (k[0][i] + k[last][i]);
+            self.cont[3][i] = h * d;
+            self.cont[4][i] = 0.0;
+            self.cont[5][i] = 0.0;
+            self.cont[6][i] = 0.0;
+        }
+        self.h_dense = h;
+        self.t0 = t;
+        self.y0 = y;
+        self.dense_ready = true;
+        self.step_mode = mode;
+        self.fired_at_t1 = 0;
+        self.fired_sign = 0;
+        self.t1 = t_new;
+        let mut y1 = y_new;
+        sys.project(&mut y1);
+        self.y1 = y1;
+        self.f1 = k[last];
+        self.f1_ready = true;
+        self.g1 = g_new;
+        self.stats.accepted += 1;
+        self.stats.low_order_steps += 1;
+        true
+    }
+
+    /// Event values at (t_new, y_new) and which events change sign over [t1, t_new].
+    fn crossings<S: System<N, Mode = M>>(&self, sys: &S, t_new: f64, y_new: &[f64; N], mode: &M) -> ([f64; MAX_EVENTS], [bool; MAX_EVENTS], bool) {
         let ne = sys.num_events();
         let mut g_new = [f64::NAN; MAX_EVENTS];
-        sys.events(t_new, &y_new, &mode, &mut g_new[..ne]);
-        // Which events change sign over [t, t_new]?
+        sys.events(t_new, y_new, mode, &mut g_new[..ne]);
         let mut crossing = [false; MAX_EVENTS];
         let mut any = false;
         for i in 0..ne {
@@ -462,6 +598,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 any = true;
             }
         }
+        (g_new, crossing, any)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
+        let ne = sys.num_events();
+        let (g_new, crossing, any) = self.crossings(sys, t_new, &y_new, &mode);
         self.build_dense(sys, h, &y_new, k, &mode);
         let (y_start, t_start) = (self.y1, t);
         self.t0 = t_start;

@@ -318,8 +318,9 @@ impl Simulation {
                 self.update_peaks(self.stepper.t1);
             }
             let result = {
+                let low_order_ok = self.no_maximum_from_t1();
                 let sys = Flight { model: &self.model, thrust: clamped };
-                self.stepper.step(&sys, limit)
+                self.stepper.step_with(&sys, limit, low_order_ok)
             };
             if let Err(e) = result {
                 self.failed = true;
@@ -364,6 +365,22 @@ impl Simulation {
         let k = self.model.kinematics(y);
         let l = self.model.loads(t, y, mode, &k, true);
         (l.blast_force.norm(), l.blast_moment.norm())
+    }
+
+    /// Whether no load maximum that matters can lie in a step starting at the stepper's
+    /// t1 in its current mode (the test `scan_step` makes on that step, so such a step is
+    /// never searched and its dense output serves only the communication points).
+    /// Without a front crossing any sphere there are no loads (a crossing is an event,
+    /// which the integrator locates with its high-order dense output).
+    fn no_maximum_from_t1(&self) -> bool {
+        let mode = &self.stepper.mode;
+        if self.model.blast.is_none() || mode.phase.iter().all(|p| *p == Phase::Ahead) {
+            return true;
+        }
+        match self.model.decaying_blast_bounds(self.stepper.t1, &self.stepper.y1, mode) {
+            Some((bf, bm)) => bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment,
+            None => false,
+        }
     }
 
     /// Find the local maxima of |blast force| and |blast moment| on the current internal
@@ -683,7 +700,7 @@ const STATE_MAGIC: &[u8; 8] = b"QBLSTATE";
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
 }
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 fn encode_mode(m: &Mode, w: &mut Writer) {
     for p in m.phase {

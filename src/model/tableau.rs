@@ -189,6 +189,41 @@ pub const D: [[f64; STAGES_EXT]; 4] = {
     d
 };
 
+
+/// Dormand-Prince 5(4) (DOPRI5; Hairer, Norsett & Wanner, op. cit., section II.5 and
+/// the dense output of section II.6): 7 stages, the 7th is f at the new point (first
+/// same as last), so a step costs 6 evaluations against DOP853's 12 (+3 for its dense
+/// output). The integrator uses it only for steps limited by `max_step` rather than by
+/// the error, where its own error estimate still meets the tolerance (see
+/// `integrator.rs`). Its 4th-order dense output needs no extra stage.
+pub mod dp5 {
+    pub const STAGES: usize = 7;
+    pub const C: [f64; STAGES] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+    /// A[i][j], j < i; row 6 holds the 5th-order weights b.
+    pub const A: [[f64; STAGES]; STAGES] = [
+        [0.0; STAGES],
+        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0, 0.0],
+        [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0, 0.0],
+        [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0, 0.0],
+        [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0],
+    ];
+    /// b - b_hat (5th minus embedded 4th order), stages 0..6.
+    pub const E: [f64; STAGES] = [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0];
+    /// Dense output: y0 + x (D0 + (1-x) (D1 + x (D2 + (1-x) D3))) with D0 = y1 - y0,
+    /// D1 = h k0 - D0, D2 = 2 D0 - h (k0 + k6), D3 = h sum_j D[j] k_j.
+    pub const D: [f64; STAGES] = [
+        -12715105075.0 / 11282082432.0,
+        0.0,
+        87487479700.0 / 32700410799.0,
+        -10690763975.0 / 1880347072.0,
+        701980252875.0 / 199316789632.0,
+        -1453857185.0 / 822651844.0,
+        69997945.0 / 29380423.0,
+    ];
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -214,6 +249,46 @@ mod tests {
         for k in 0..8 {
             let s: f64 = (0..STAGES).map(|i| A[12][i] * C[i].powi(k)).sum();
             assert!((s - 1.0 / (k as f64 + 1.0)).abs() < 1e-13, "k={k}: {s}");
+        }
+    }
+
+    #[test]
+    fn dp5_order_conditions() {
+        use super::dp5;
+        for i in 1..dp5::STAGES {
+            let s: f64 = dp5::A[i].iter().sum();
+            assert!((s - dp5::C[i]).abs() < 1e-15, "row {i}");
+        }
+        let b = &dp5::A[6];
+        let c = &dp5::C;
+        let a = &dp5::A;
+        let dot = |f: &dyn Fn(usize) -> f64| (0..7).map(|i| b[i] * f(i)).sum::<f64>();
+        let ac = |i: usize, k: i32| (0..7).map(|j| a[i][j] * c[j].powi(k)).sum::<f64>();
+        // The quadrature conditions to order 5 and the order-4/5 conditions with one A.
+        for k in 0..5 {
+            assert!((dot(&|i| c[i].powi(k)) - 1.0 / (k as f64 + 1.0)).abs() < 1e-15, "b c^{k}");
+        }
+        assert!((dot(&|i| ac(i, 1)) - 1.0 / 6.0).abs() < 1e-15);
+        assert!((dot(&|i| ac(i, 2)) - 1.0 / 12.0).abs() < 1e-15);
+        assert!((dot(&|i| c[i] * ac(i, 1)) - 1.0 / 8.0).abs() < 1e-15);
+        assert!((dot(&|i| ac(i, 3)) - 1.0 / 20.0).abs() < 1e-15);
+        assert!((dot(&|i| c[i] * c[i] * ac(i, 1)) - 1.0 / 10.0).abs() < 1e-15);
+        // The embedded 4th-order weights b - E: order 4 for quadrature.
+        for k in 0..4 {
+            let s: f64 = (0..7).map(|i| (b[i] - dp5::E[i]) * c[i].powi(k)).sum();
+            assert!((s - 1.0 / (k as f64 + 1.0)).abs() < 1e-15, "b_hat c^{k}: {s}");
+        }
+        // The dense output integrates cubics exactly everywhere in the step: y' = t^3.
+        let h = 1.0;
+        let k: Vec<f64> = c.iter().map(|ci| ci.powi(3)).collect();
+        let d0: f64 = h * (0..7).map(|i| b[i] * k[i]).sum::<f64>();
+        assert!((d0 - 0.25).abs() < 1e-15);
+        let d1 = h * k[0] - d0;
+        let d2 = 2.0 * d0 - h * (k[0] + k[6]);
+        let d3: f64 = h * (0..7).map(|i| dp5::D[i] * k[i]).sum::<f64>();
+        for x in [0.1, 0.3, 0.5, 0.77, 1.0] {
+            let y = x * (d0 + (1.0 - x) * (d1 + x * (d2 + (1.0 - x) * d3)));
+            assert!((y - x.powi(4) / 4.0).abs() < 1e-15, "dense at {x}: {y}");
         }
     }
 }
