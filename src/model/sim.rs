@@ -317,11 +317,15 @@ impl Simulation {
             if self.stepper.t1 > self.peak_until {
                 self.update_peaks(self.stepper.t1);
             }
+            let quiet = self.no_maximum_from_t1();
             let result = {
-                let low_order_ok = self.no_maximum_from_t1();
                 let sys = Flight { model: &self.model, thrust: clamped };
-                self.stepper.step_with(&sys, limit, low_order_ok)
+                self.stepper.step_with(&sys, limit, quiet)
             };
+            if quiet && result.is_ok() {
+                // What scan_step would find on this step (the same test on the same state).
+                self.scan = StepMaxima { t0: self.stepper.t0, t1: self.stepper.t1, quiet: true, ..StepMaxima::EMPTY };
+            }
             if let Err(e) = result {
                 self.failed = true;
                 return Err(match e {
@@ -761,12 +765,15 @@ impl StepMaxima {
 }
 
 /// Maximum (time, value) of f on [a, b] (unimodal near its maximum) by Brent's method:
-/// parabolic steps with golden-section safeguards, to a bracket of 1e-8 of the initial
-/// width (the value is then exact to far better than 1e-9 relative).
+/// parabolic steps with golden-section safeguards, to a bracket of 1e-6 of the initial
+/// width. The value is then exact to far better than 1e-9 relative: the sharpest
+/// maximum (the default force peak, 1.3e-4 lower 1 us either side, i.e. f''/f of about
+/// 2.6e8 s^-2) searched on a bracket of at most 2.5e-4 s is missed by at most
+/// 2.5e-10 s in time, 1e-11 relative in value.
 fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     let g = 0.5 * (3.0 - 5f64.sqrt());
     let (mut a, mut b) = (a, b);
-    let tol = 1e-8 * (b - a);
+    let tol = 1e-6 * (b - a);
     let mut x = a + g * (b - a);
     let (mut w, mut v) = (x, x);
     let mut fx = -f(x);
