@@ -107,8 +107,17 @@ impl FrontSpeed {
     /// Travel time of the front from the charge to distance r, integral of 1/c(x) over
     /// [0, r], to full double precision: Gauss-Legendre on panels [r/2^(j+1), r/2^j]
     /// (the integrand behaves like x^beta / a at 0, so each panel is smooth relative to
-    /// its width), plus the leading series term below the last panel.
+    /// its width), plus a series below the last panel.
+    ///
+    /// Below lo, 1/c = x^beta / (a + c_inf x^beta) = (x^beta / a) sum_n (-q(x))^n with
+    /// q(x) = (c_inf / a) x^beta, so the integral over [0, lo] is
+    /// lo^(beta+1) / a * sum_n (-q)^n / (beta (n+1) + 1), q = q(lo): an alternating series
+    /// with decreasing terms once q < 1. Its first TAIL_TERMS terms are summed; the
+    /// panels stop at the first lo where q <= 1/2 and the omitted term is below 1e-18 of
+    /// the travel time's scale r / (a + c_inf). (The default front needs 6 panels to
+    /// 5 m instead of the 26 a one-term series needs.)
     pub fn travel_time_exact(&self, r: f64, rule: &Rule) -> f64 {
+        const TAIL_TERMS: i32 = 6;
         if r <= 0.0 {
             return 0.0;
         }
@@ -116,22 +125,30 @@ impl FrontSpeed {
             return r / self.c_inf;
         }
         let beta = -self.b;
+        let ratio = self.c_inf / self.a;
+        let scale = r / (self.a + self.c_inf);
         // Panels from the smallest up, for an accurate sum.
         let mut panels = 0usize;
         let mut lo = r;
         loop {
             lo *= 0.5;
             panels += 1;
-            // integral over [0, lo] is about lo^(beta+1) / (a (beta + 1)); compare to r / c.
-            let tail = lo.powf(beta + 1.0) / (self.a * (beta + 1.0));
-            if tail < 1e-18 * r / (self.a + self.c_inf) || panels >= 1100 {
+            let q = ratio * lo.powf(beta);
+            let lead = lo.powf(beta + 1.0) / self.a;
+            let omitted = lead * q.powi(TAIL_TERMS) / (beta * (TAIL_TERMS + 1) as f64 + 1.0);
+            if (q <= 0.5 && omitted < 1e-18 * scale) || panels >= 1100 {
                 break;
             }
         }
         let tail_series = {
-            // integral of x^beta/a (1 - (c/a) x^beta + ...) over [0, lo]: two terms suffice.
-            let xb = lo.powf(beta);
-            lo * xb / self.a * (1.0 / (beta + 1.0) - self.c_inf / self.a * xb / (2.0 * beta + 1.0))
+            let q = ratio * lo.powf(beta);
+            let lead = lo.powf(beta + 1.0) / self.a;
+            // Smallest terms first.
+            let mut sum = 0.0;
+            for n in (0..TAIL_TERMS).rev() {
+                sum += (-q).powi(n) / (beta * (n + 1) as f64 + 1.0);
+            }
+            lead * sum
         };
         let mut sum = tail_series;
         let mut a = lo;
@@ -512,6 +529,29 @@ mod tests {
             ta.travel_time(0.01 + i as f64 * 0.37);
         }
         assert_eq!(ta.travel_time(5.0), v);
+    }
+
+    #[test]
+    fn tail_series_matches_many_panels() {
+        // The series below the last panel against panels carried down to 1e-300 of r,
+        // for the default front and fronts with small and large exponents.
+        let rule = Rule::new(15);
+        for f in [
+            FrontSpeed { a: 1943.0, b: -1.397, c_inf: 343.0 },
+            FrontSpeed { a: 50.0, b: -0.4, c_inf: 343.0 },
+            FrontSpeed { a: 1e5, b: -3.0, c_inf: 300.0 },
+        ] {
+            for r in [1e-3, 0.37, 5.0, 80.0] {
+                let mut sum = 0.0;
+                let mut lo = r * 2f64.powi(-996);
+                while lo < r {
+                    sum += rule.integrate(lo, 2.0 * lo, |x| f.slowness(x));
+                    lo *= 2.0;
+                }
+                let got = f.travel_time_exact(r, &rule);
+                assert!(rel(got, sum) < 2e-15, "{f:?} r = {r}: {got:e} vs {sum:e}");
+            }
+        }
     }
 
     #[test]
