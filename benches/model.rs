@@ -124,6 +124,12 @@ fn main() {
         .iter()
         .flat_map(|&d0| (0..6).map(move |i| on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64)))
         .collect();
+    let grid_stats = cases.iter().fold((0u64, 0u64, 0u64), |acc, c| {
+        let mut sim = Simulation::new(c, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+        sim.advance(0.09).unwrap();
+        let s = sim.stats();
+        (acc.0 + s.rhs_evaluations, acc.1 + s.accepted, acc.2 + s.low_order_steps)
+    });
     let t_grid = time_it(runs.min(21), 1, || {
         for c in &cases {
             black_box(scenario(c, 0.09));
@@ -141,6 +147,7 @@ fn main() {
         "scenario_steps_accepted": stats.accepted,
         "scenario_steps_rejected": stats.rejected,
         "scenario_events": stats.events,
+        "scenario_steps_low_order": stats.low_order_steps,
         "rhs_evaluation_s": t_rhs,
         "sphere_force_closed_form_s": t_closed,
         "sphere_force_trapezoid_100_s": t_trap,
@@ -148,6 +155,9 @@ fn main() {
         "closed_form_max_error_rel": err_closed,
         "trapezoid_max_error_rel": err_trap,
         "grid_36_cases_s": t_grid,
+        "grid_rhs_evaluations": grid_stats.0,
+        "grid_steps_accepted": grid_stats.1,
+        "grid_steps_low_order": grid_stats.2,
         "targets": {"scenario_90ms_s": 0.5e-3, "grid_36_cases_s": 20e-3, "closed_form_speedup": 10.0},
     });
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
