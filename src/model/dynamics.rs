@@ -162,10 +162,12 @@ impl Model {
         let w = Vector3::new(y[10], y[11], y[12]);
         let mut pos = [x; 5];
         let mut vel = [v; 5];
+        // R (w x r) = (R w) x (R r): one rotation per sphere instead of two.
+        let rw = rot * w;
         for i in 1..5 {
-            let r = self.vehicle.offsets[i];
-            pos[i] = x + rot * r;
-            vel[i] = v + rot * w.cross(&r);
+            let rr = rot * self.vehicle.offsets[i];
+            pos[i] = x + rr;
+            vel[i] = v + rw.cross(&rr);
         }
         Kinematics { rot, pos, vel }
     }
