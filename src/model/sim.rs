@@ -535,9 +535,13 @@ impl Simulation {
         if self.model.blast.is_none() {
             return;
         }
-        let c = calculated(&self.params);
+        // The scaled distance of `calculated` (without its arrival time, which would
+        // build an interpolation piece of a second ArrivalTime).
+        let p = &self.params;
+        let standoff = Vector3::new(p.initial_x - p.blast_x, p.initial_y - p.blast_y, p.initial_z - p.blast_z).norm();
+        let s = standoff / p.charge_mass.cbrt();
         let t = self.time;
-        self.check_scaled_distance(c.scaled_distance, "initial position of G", t);
+        self.check_scaled_distance(s, "initial position of G", t);
     }
 
     fn check_validity_during_run(&mut self) {
