@@ -417,12 +417,21 @@ impl Simulation {
             let y = self.stepper.state_at(t);
             self.blast_magnitudes(t, &y, &mode)
         };
+        // The previous step's last sample, if taken at this step's start in the same mode.
+        let reuse = match self.scan.end {
+            Some((y, m, v)) if self.scan.t1 == a && y == ya && m == mode => Some(v),
+            _ => None,
+        };
         let mut ts = [0.0; SAMPLES + 1];
         let mut fs = [(0.0, 0.0); SAMPLES + 1];
         for i in 0..=SAMPLES {
             ts[i] = if i == SAMPLES { b } else { a + (b - a) * i as f64 / SAMPLES as f64 };
-            fs[i] = eval(ts[i]);
+            fs[i] = match reuse {
+                Some(v) if i == 0 => v,
+                _ => eval(ts[i]),
+            };
         }
+        scan.end = Some((self.stepper.state_at(b), mode, fs[SAMPLES]));
         let running = [
             fs.iter().fold(self.peak_force, |m, v| m.max(v.0)),
             fs.iter().fold(self.peak_moment, |m, v| m.max(v.1)),
@@ -456,7 +465,11 @@ impl Simulation {
         self.scan_step();
         if !self.scan.quiet {
             let mode = self.stepper.step_mode;
-            let (mut f, mut m) = self.blast_magnitudes(b, &self.stepper.state_at(b), &mode);
+            let yb = self.stepper.state_at(b);
+            let (mut f, mut m) = match self.scan.end {
+                Some((y, md, v)) if b == self.scan.t1 && y == yb && md == mode => v,
+                _ => self.blast_magnitudes(b, &yb, &mode),
+            };
             for &(t, v) in &self.scan.force {
                 if t <= b {
                     f = f.max(v);
@@ -761,11 +774,15 @@ struct StepMaxima {
     quiet: bool,
     force: [(f64, f64); SAMPLES + 1],
     moment: [(f64, f64); SAMPLES + 1],
+    /// (|force|, |moment|) at t1 with the state and mode they were computed from (the
+    /// last sample): update_peaks at t1 and the next step's first sample reuse it when
+    /// state and mode are the same, which gives the same value.
+    end: Option<(State, Mode, (f64, f64))>,
 }
 
 impl StepMaxima {
     const EMPTY: StepMaxima =
-        StepMaxima { t0: f64::NAN, t1: f64::NAN, quiet: true, force: [(f64::INFINITY, 0.0); SAMPLES + 1], moment: [(f64::INFINITY, 0.0); SAMPLES + 1] };
+        StepMaxima { t0: f64::NAN, t1: f64::NAN, quiet: true, force: [(f64::INFINITY, 0.0); SAMPLES + 1], moment: [(f64::INFINITY, 0.0); SAMPLES + 1], end: None };
 }
 
 /// Maximum (time, value) of f on [a, b] (unimodal near its maximum) by Brent's method:
