@@ -529,7 +529,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             err += (h * e / sk).powi(2);
         }
         let err = (err / N as f64).sqrt();
-        if !(err <= 1.0) || y_new.iter().any(|v| !v.is_finite()) {
+        // A NaN error counts as a failure.
+        if err.is_nan() || err > 1.0 || y_new.iter().any(|v| !v.is_finite()) {
             return false;
         }
         let (g_new, _, any) = self.crossings(sys, t_new, &y_new, &mode);
