@@ -317,10 +317,15 @@ impl Simulation {
             if self.stepper.t1 > self.peak_until {
                 self.update_peaks(self.stepper.t1);
             }
+            let quiet = self.no_maximum_from_t1();
             let result = {
                 let sys = Flight { model: &self.model, thrust: clamped };
-                self.stepper.step(&sys, limit)
+                self.stepper.step_with(&sys, limit, quiet)
             };
+            if quiet && result.is_ok() {
+                // What scan_step would find on this step (the same test on the same state).
+                self.scan = StepMaxima { t0: self.stepper.t0, t1: self.stepper.t1, quiet: true, ..StepMaxima::EMPTY };
+            }
             if let Err(e) = result {
                 self.failed = true;
                 return Err(match e {
@@ -366,6 +371,22 @@ impl Simulation {
         (l.blast_force.norm(), l.blast_moment.norm())
     }
 
+    /// Whether no load maximum that matters can lie in a step starting at the stepper's
+    /// t1 in its current mode (the test `scan_step` makes on that step, so such a step is
+    /// never searched and its dense output serves only the communication points).
+    /// Without a front crossing any sphere there are no loads (a crossing is an event,
+    /// which the integrator locates with its high-order dense output).
+    fn no_maximum_from_t1(&self) -> bool {
+        let mode = &self.stepper.mode;
+        if self.model.blast.is_none() || mode.phase.iter().all(|p| *p == Phase::Ahead) {
+            return true;
+        }
+        match self.model.decaying_blast_bounds(self.stepper.t1, &self.stepper.y1, mode) {
+            Some((bf, bm)) => bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment,
+            None => false,
+        }
+    }
+
     /// Find the local maxima of |blast force| and |blast moment| on the current internal
     /// step [t0, t1], once per step: samples, then Brent's method on every sample at
     /// least as large as its neighbours that could matter for the running peak.
@@ -396,12 +417,21 @@ impl Simulation {
             let y = self.stepper.state_at(t);
             self.blast_magnitudes(t, &y, &mode)
         };
+        // The previous step's last sample, if taken at this step's start in the same mode.
+        let reuse = match self.scan.end {
+            Some((y, m, v)) if self.scan.t1 == a && y == ya && m == mode => Some(v),
+            _ => None,
+        };
         let mut ts = [0.0; SAMPLES + 1];
         let mut fs = [(0.0, 0.0); SAMPLES + 1];
         for i in 0..=SAMPLES {
             ts[i] = if i == SAMPLES { b } else { a + (b - a) * i as f64 / SAMPLES as f64 };
-            fs[i] = eval(ts[i]);
+            fs[i] = match reuse {
+                Some(v) if i == 0 => v,
+                _ => eval(ts[i]),
+            };
         }
+        scan.end = Some((self.stepper.state_at(b), mode, fs[SAMPLES]));
         let running = [
             fs.iter().fold(self.peak_force, |m, v| m.max(v.0)),
             fs.iter().fold(self.peak_moment, |m, v| m.max(v.1)),
@@ -435,7 +465,11 @@ impl Simulation {
         self.scan_step();
         if !self.scan.quiet {
             let mode = self.stepper.step_mode;
-            let (mut f, mut m) = self.blast_magnitudes(b, &self.stepper.state_at(b), &mode);
+            let yb = self.stepper.state_at(b);
+            let (mut f, mut m) = match self.scan.end {
+                Some((y, md, v)) if b == self.scan.t1 && y == yb && md == mode => v,
+                _ => self.blast_magnitudes(b, &yb, &mode),
+            };
             for &(t, v) in &self.scan.force {
                 if t <= b {
                     f = f.max(v);
@@ -514,9 +548,13 @@ impl Simulation {
         if self.model.blast.is_none() {
             return;
         }
-        let c = calculated(&self.params);
+        // The scaled distance of `calculated` (without its arrival time, which would
+        // build an interpolation piece of a second ArrivalTime).
+        let p = &self.params;
+        let standoff = Vector3::new(p.initial_x - p.blast_x, p.initial_y - p.blast_y, p.initial_z - p.blast_z).norm();
+        let s = standoff / p.charge_mass.cbrt();
         let t = self.time;
-        self.check_scaled_distance(c.scaled_distance, "initial position of G", t);
+        self.check_scaled_distance(s, "initial position of G", t);
     }
 
     fn check_validity_during_run(&mut self) {
@@ -683,7 +721,7 @@ const STATE_MAGIC: &[u8; 8] = b"QBLSTATE";
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
 }
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 fn encode_mode(m: &Mode, w: &mut Writer) {
     for p in m.phase {
@@ -736,20 +774,27 @@ struct StepMaxima {
     quiet: bool,
     force: [(f64, f64); SAMPLES + 1],
     moment: [(f64, f64); SAMPLES + 1],
+    /// (|force|, |moment|) at t1 with the state and mode they were computed from (the
+    /// last sample): update_peaks at t1 and the next step's first sample reuse it when
+    /// state and mode are the same, which gives the same value.
+    end: Option<(State, Mode, (f64, f64))>,
 }
 
 impl StepMaxima {
     const EMPTY: StepMaxima =
-        StepMaxima { t0: f64::NAN, t1: f64::NAN, quiet: true, force: [(f64::INFINITY, 0.0); SAMPLES + 1], moment: [(f64::INFINITY, 0.0); SAMPLES + 1] };
+        StepMaxima { t0: f64::NAN, t1: f64::NAN, quiet: true, force: [(f64::INFINITY, 0.0); SAMPLES + 1], moment: [(f64::INFINITY, 0.0); SAMPLES + 1], end: None };
 }
 
 /// Maximum (time, value) of f on [a, b] (unimodal near its maximum) by Brent's method:
-/// parabolic steps with golden-section safeguards, to a bracket of 1e-8 of the initial
-/// width (the value is then exact to far better than 1e-9 relative).
+/// parabolic steps with golden-section safeguards, to a bracket of 1e-6 of the initial
+/// width. The value is then exact to far better than 1e-9 relative: the sharpest
+/// maximum (the default force peak, 1.3e-4 lower 1 us either side, i.e. f''/f of about
+/// 2.6e8 s^-2) searched on a bracket of at most 2.5e-4 s is missed by at most
+/// 2.5e-10 s in time, 1e-11 relative in value.
 fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     let g = 0.5 * (3.0 - 5f64.sqrt());
     let (mut a, mut b) = (a, b);
-    let tol = 1e-8 * (b - a);
+    let tol = 1e-6 * (b - a);
     let mut x = a + g * (b - a);
     let (mut w, mut v) = (x, x);
     let mut fx = -f(x);
