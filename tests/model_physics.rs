@@ -241,6 +241,30 @@ fn blast_at_any_time_and_place() {
 }
 
 #[test]
+fn paper_grid_meets_the_accuracy_target() {
+    // SPEC 6: on every one of the paper's 36 cases, the default settings are within
+    // 1e-8 relative (1e-10 absolute floor) of a converged solution. Components that are
+    // nearly zero (rates across the ray, the impulse's small net) are where the absolute
+    // floor bites, so the worst ratio error / allowance is reported.
+    let mut worst = (0.0_f64, String::new());
+    for d0 in [2.5, 5.0, 7.5, 10.0, 12.5, 15.0] {
+        for i in 0..6 {
+            let p = on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64);
+            let converged = run(&Parameters { solver_tolerance: 1e-14, ..p.clone() }, 0.09, 0.09);
+            let default = run(&p, 0.09, 0.09);
+            for ((name, x), (_, y)) in state(&default).into_iter().zip(state(&converged)) {
+                let ratio = (x - y).abs() / (1e-8 * y.abs() + 1e-10);
+                if ratio > worst.0 {
+                    worst = (ratio, format!("d0 = {d0} m, case {}: {name} = {x:e} vs converged {y:e}", i + 1));
+                }
+            }
+        }
+    }
+    assert!(worst.0 <= 1.0, "error {:.2} x the allowance at {}", worst.0, worst.1);
+    eprintln!("paper grid: worst error {:.3} x the SPEC 6 allowance ({})", worst.0, worst.1);
+}
+
+#[test]
 fn paper_grid_runs() {
     // The paper's 36 cases (SPEC 8.3): everything finite, roll rates largest near the charge.
     let mut roll_rates = Vec::new();

@@ -97,8 +97,11 @@ pub const DEFAULT_INITIAL_Y: f64 = 2.5;
 pub const DEFAULT_INITIAL_Z: f64 = -4.330127018922193;
 /// Hover thrust per rotor for the default vehicle, m g / 4 (SPEC 5).
 pub const HOVER_THRUST: f64 = 4.905;
-/// Default relative tolerance of the adaptive solver (meets SPEC 6; see tests/convergence).
-pub const DEFAULT_SOLVER_TOLERANCE: f64 = 1e-10;
+/// Default relative (and absolute) tolerance of the adaptive solver: the largest that
+/// meets SPEC 6 on all 36 cases of SPEC 8.3 with a margin of two (worst: d0 = 15 m,
+/// case 3, yaw rate 0.47 x the 1e-10 absolute floor; 1e-10 gave 28 x, 1e-12 1.02 x).
+/// Asserted by tests/model_physics.rs, paper_grid_meets_the_accuracy_target.
+pub const DEFAULT_SOLVER_TOLERANCE: f64 = 5e-13;
 
 impl Default for Parameters {
     fn default() -> Self {
