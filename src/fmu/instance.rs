@@ -50,7 +50,8 @@
 //! `loggingOn` argument of fmi2Instantiate or by fmi2SetDebugLogging.
 
 use crate::model::sim::{calculated, decode_parameters, encode_parameters, initial_outputs};
-use crate::model::{Calculated, Outputs, Parameters, Simulation};
+use crate::model::sim::MAX_STEPS_PER_ADVANCE;
+use crate::model::{Calculated, Outputs, Parameters, Simulation, SolverKind};
 use crate::variables::{self, Access, Kind, Var, INPUT_START, LOG_CATEGORIES};
 use fmi_sys::fmi2 as sys;
 use std::ffi::CStr;
@@ -497,6 +498,14 @@ fn status_kind_name(kind: sys::fmi2StatusKind) -> String {
         sys::fmi2StatusKind_fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime".into(),
         sys::fmi2StatusKind_fmi2Terminated => "fmi2Terminated".into(),
         other => format!("unknown status kind {other}"),
+    }
+}
+
+/// The finest internal step the parameters allow: the unit of the step budget.
+fn finest_step(p: &Parameters) -> f64 {
+    match p.solver {
+        SolverKind::Adaptive => p.solver_max_step,
+        SolverKind::FixedStep => p.solver_step,
     }
 }
 
@@ -1063,8 +1072,8 @@ impl Instance {
             return s;
         }
         let t = current_communication_point;
-        let (time, stop) = match &self.data.sim {
-            Some(sim) => (sim.time(), self.data.experiment.stop_time),
+        let (time, stop, finest) = match &self.data.sim {
+            Some(sim) => (sim.time(), self.data.experiment.stop_time, finest_step(sim.parameters())),
             None => return self.fail(func, "no simulation (internal inconsistency)"),
         };
         if !(h.is_finite() && h > 0.0) {
@@ -1099,6 +1108,17 @@ impl Instance {
             if end > stop {
                 h_model = stop - time;
             }
+        }
+        // A step the internal step budget cannot reach is refused here, before the
+        // simulation sees it, so that the instance stays usable (a bad argument, not a
+        // failure of the model).
+        if h_model / finest > MAX_STEPS_PER_ADVANCE as f64 {
+            return self.fail(
+                func,
+                &format!(
+                    "communicationStepSize = {h} s needs more than {MAX_STEPS_PER_ADVANCE} internal steps of at most {finest} s: split it into shorter steps"
+                ),
+            );
         }
         let inputs = self.data.inputs;
         let pending = self.data.inputs_pending;

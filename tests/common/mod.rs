@@ -1,0 +1,400 @@
+//! A host for the robustness tests: loads the built shared library (the FMU binary)
+//! with libloading and calls its 34 FMI 2.0 functions through their C ABI, with a
+//! logger callback that records every message.
+//!
+//! The library is `$QUADBLAST_LIB` when set (e.g. the binary unpacked from the
+//! packaged FMU), else the `libquadblast.so` cargo builds next to the test binary
+//! (`cargo test --release` builds the cdylib with the rlib the tests link).
+
+#![allow(dead_code, non_snake_case)]
+
+use fmi_sys::fmi2::*;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::path::PathBuf;
+use std::ptr;
+use std::sync::{Arc, Mutex, OnceLock};
+
+pub const OK: fmi2Status = fmi2Status_fmi2OK;
+pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
+pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
+pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
+
+pub fn status_name(s: fmi2Status) -> &'static str {
+    match s {
+        0 => "fmi2OK",
+        1 => "fmi2Warning",
+        2 => "fmi2Discard",
+        3 => "fmi2Error",
+        4 => "fmi2Fatal",
+        5 => "fmi2Pending",
+        _ => "not an fmi2Status",
+    }
+}
+
+/// Where the shared library is.
+pub fn library_path() -> PathBuf {
+    if let Some(p) = std::env::var_os("QUADBLAST_LIB").filter(|p| !p.is_empty()) {
+        return PathBuf::from(p);
+    }
+    let exe = std::env::current_exe().expect("current_exe");
+    let deps = exe.parent().expect("test binary folder");
+    let name = format!("{}quadblast{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
+    // deps/ first: `cargo test` rebuilds the cdylib there (the copy one level up is
+    // only refreshed by `cargo build`).
+    for dir in [Some(deps), deps.parent()].into_iter().flatten() {
+        let p = dir.join(&name);
+        if p.is_file() {
+            return p;
+        }
+    }
+    panic!(
+        "{name} not found next to {} (cargo test builds it with the rlib; or set QUADBLAST_LIB)",
+        exe.display()
+    );
+}
+
+macro_rules! api {
+    ($($name:ident : $ty:ident),* $(,)?) => {
+        /// The 34 functions, resolved from the library (kept loaded for the process).
+        pub struct Api {
+            _lib: libloading::Library,
+            pub path: PathBuf,
+            $(pub $name: <$ty as OptionFn>::F,)*
+        }
+
+        /// Names of the functions (all 34).
+        pub const FUNCTION_NAMES: &[&str] = &[$(stringify!($name)),*];
+
+        impl Api {
+            fn load(path: PathBuf) -> Api {
+                // SAFETY: loading our own cdylib runs no foreign initialisers beyond Rust's.
+                let lib = unsafe { libloading::Library::new(&path) }
+                    .unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()));
+                $(
+                    // SAFETY: the symbol has the FMI 2.0 type (fmi-sys typedef).
+                    let $name: <$ty as OptionFn>::F = unsafe {
+                        let sym: libloading::Symbol<$ty> = lib
+                            .get(concat!(stringify!($name), "\0").as_bytes())
+                            .unwrap_or_else(|e| panic!("{} not exported: {e}", stringify!($name)));
+                        (*sym).expect("non-null symbol")
+                    };
+                )*
+                Api { _lib: lib, path, $($name,)* }
+            }
+        }
+    };
+}
+
+/// `Option<fn>` typedefs of fmi-sys -> the fn type.
+pub trait OptionFn {
+    type F: Copy;
+}
+impl<F: Copy> OptionFn for Option<F> {
+    type F = F;
+}
+
+api! {
+    fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
+    fmi2GetVersion: fmi2GetVersionTYPE,
+    fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
+    fmi2Instantiate: fmi2InstantiateTYPE,
+    fmi2FreeInstance: fmi2FreeInstanceTYPE,
+    fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+    fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE,
+    fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
+    fmi2Terminate: fmi2TerminateTYPE,
+    fmi2Reset: fmi2ResetTYPE,
+    fmi2GetReal: fmi2GetRealTYPE,
+    fmi2GetInteger: fmi2GetIntegerTYPE,
+    fmi2GetBoolean: fmi2GetBooleanTYPE,
+    fmi2GetString: fmi2GetStringTYPE,
+    fmi2SetReal: fmi2SetRealTYPE,
+    fmi2SetInteger: fmi2SetIntegerTYPE,
+    fmi2SetBoolean: fmi2SetBooleanTYPE,
+    fmi2SetString: fmi2SetStringTYPE,
+    fmi2GetFMUstate: fmi2GetFMUstateTYPE,
+    fmi2SetFMUstate: fmi2SetFMUstateTYPE,
+    fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
+    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
+    fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+    fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
+    fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+    fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
+    fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+    fmi2DoStep: fmi2DoStepTYPE,
+    fmi2CancelStep: fmi2CancelStepTYPE,
+    fmi2GetStatus: fmi2GetStatusTYPE,
+    fmi2GetRealStatus: fmi2GetRealStatusTYPE,
+    fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
+    fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+}
+
+/// The process-wide loaded library.
+pub fn api() -> &'static Api {
+    static API: OnceLock<Api> = OnceLock::new();
+    API.get_or_init(|| Api::load(library_path()))
+}
+
+// ---------------------------------------------------------------------------------------
+// The logger
+// ---------------------------------------------------------------------------------------
+
+#[derive(Debug, Clone)]
+pub struct Entry {
+    pub instance: String,
+    pub status: fmi2Status,
+    pub category: String,
+    /// As received (the format string: % and # doubled).
+    pub raw: String,
+}
+
+impl Entry {
+    /// The text as a printf-like logger shows it.
+    pub fn text(&self) -> String {
+        self.raw.replace("%%", "%").replace("##", "#")
+    }
+}
+
+/// What the logger callback writes to (the componentEnvironment points here).
+#[derive(Default)]
+pub struct Host {
+    pub log: Mutex<Vec<Entry>>,
+    /// Set when the FMU passed a NULL string or a wrong environment to the logger.
+    pub bad_call: Mutex<Option<String>>,
+}
+
+impl Host {
+    pub fn take(&self) -> Vec<Entry> {
+        std::mem::take(&mut *self.log.lock().unwrap())
+    }
+    pub fn entries(&self) -> Vec<Entry> {
+        self.log.lock().unwrap().clone()
+    }
+}
+
+unsafe extern "C" fn capture(
+    env: fmi2ComponentEnvironment,
+    instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    if env.is_null() {
+        return; // recorded nowhere: the checks find the message missing
+    }
+    // SAFETY: every environment we pass is a live Host.
+    let host = unsafe { &*(env as *const Host) };
+    let s = |p: *const c_char, what: &str| {
+        if p.is_null() {
+            *host.bad_call.lock().unwrap() = Some(format!("NULL {what} passed to the logger"));
+            String::new()
+        } else {
+            // SAFETY: NUL-terminated by the FMI contract.
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    let entry = Entry { instance: s(instance, "instanceName"), status, category: s(category, "category"), raw: s(message, "message") };
+    host.log.lock().unwrap().push(entry);
+}
+
+type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+type Variadic = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+
+/// The FMU calls the logger with the five fixed arguments only (the message is the
+/// format string), so a non-variadic callee receives what was passed.
+pub fn logger() -> fmi2CallbackLogger {
+    // SAFETY: see above.
+    Some(unsafe { std::mem::transmute::<Fixed, Variadic>(capture) })
+}
+
+pub fn callbacks(host: &Host, with_logger: bool) -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: if with_logger { logger() } else { None },
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: host as *const Host as *mut c_void,
+    }
+}
+
+pub fn guid() -> CString {
+    CString::new(quadblast::variables::guid()).unwrap()
+}
+
+// ---------------------------------------------------------------------------------------
+// One instance
+// ---------------------------------------------------------------------------------------
+
+/// An instance created through the loaded library, freed on drop.
+pub struct Fmu {
+    pub c: fmi2Component,
+    pub host: Arc<Host>,
+}
+
+// The FMU has no global state: an instance may move to another thread.
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    pub fn new(name: &str, logging_on: bool) -> Fmu {
+        let host = Arc::new(Host::default());
+        let name = CString::new(name).unwrap();
+        let functions = callbacks(&host, true);
+        let g = guid();
+        let api = api();
+        // SAFETY: valid arguments; the callback struct is copied by the FMU.
+        let c = unsafe {
+            (api.fmi2Instantiate)(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                g.as_ptr(),
+                c"file:///tmp/QuadBlast/resources".as_ptr(),
+                &functions,
+                0,
+                i32::from(logging_on),
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate failed: {:?}", host.entries());
+        Fmu { c, host }
+    }
+
+    pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
+        unsafe { (api().fmi2SetupExperiment)(self.c, 0, 0.0, start, i32::from(stop.is_some()), stop.unwrap_or(0.0)) }
+    }
+    pub fn enter(&self) -> fmi2Status {
+        unsafe { (api().fmi2EnterInitializationMode)(self.c) }
+    }
+    pub fn exit(&self) -> fmi2Status {
+        unsafe { (api().fmi2ExitInitializationMode)(self.c) }
+    }
+    pub fn terminate(&self) -> fmi2Status {
+        unsafe { (api().fmi2Terminate)(self.c) }
+    }
+    pub fn reset(&self) -> fmi2Status {
+        unsafe { (api().fmi2Reset)(self.c) }
+    }
+    /// Setup, enter, exit; panics with the log on failure.
+    pub fn init(&self, start: f64, stop: Option<f64>) {
+        assert_eq!(self.setup(start, stop), OK, "{:?}", self.host.entries());
+        assert_eq!(self.enter(), OK, "{:?}", self.host.entries());
+        assert_eq!(self.exit(), OK, "{:?}", self.host.entries());
+    }
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
+    }
+    pub fn get_real(&self, vr: &[u32]) -> (fmi2Status, Vec<f64>) {
+        let mut v = vec![f64::NAN; vr.len()];
+        let s = unsafe { (api().fmi2GetReal)(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    pub fn set_real(&self, vr: &[u32], v: &[f64]) -> fmi2Status {
+        assert_eq!(vr.len(), v.len());
+        unsafe { (api().fmi2SetReal)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    pub fn set_int(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+        unsafe { (api().fmi2SetInteger)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    pub fn set_bool(&self, vr: &[u32], v: &[i32]) -> fmi2Status {
+        unsafe { (api().fmi2SetBoolean)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    pub fn get_state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        assert_eq!(unsafe { (api().fmi2GetFMUstate)(self.c, &mut s) }, OK, "{:?}", self.host.entries());
+        assert!(!s.is_null());
+        s
+    }
+    pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        unsafe { (api().fmi2SetFMUstate)(self.c, s) }
+    }
+    pub fn free_state(&self, mut s: fmi2FMUstate) {
+        assert_eq!(unsafe { (api().fmi2FreeFMUstate)(self.c, &mut s) }, OK);
+        assert!(s.is_null());
+    }
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0usize;
+        assert_eq!(unsafe { (api().fmi2SerializedFMUstateSize)(self.c, s, &mut size) }, OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(unsafe { (api().fmi2SerializeFMUstate)(self.c, s, bytes.as_mut_ptr().cast(), size) }, OK);
+        bytes
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        let status = unsafe { (api().fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
+        (status, s)
+    }
+    pub fn last_successful_time(&self) -> f64 {
+        let mut t = f64::NAN;
+        assert_eq!(
+            unsafe { (api().fmi2GetRealStatus)(self.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) },
+            OK
+        );
+        t
+    }
+    /// Every output (value references in table order), as bits.
+    pub fn output_bits(&self) -> Vec<u64> {
+        let (s, v) = self.get_real(&output_vrs());
+        assert_eq!(s, OK, "{:?}", self.host.entries().last());
+        v.iter().map(|x| x.to_bits()).collect()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { (api().fmi2FreeInstance)(self.c) };
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Variables and the reference (the model crate run directly)
+// ---------------------------------------------------------------------------------------
+
+use fmu_build::Causality;
+use quadblast::variables::{Access, VARIABLES};
+
+pub fn output_vrs() -> Vec<u32> {
+    VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect()
+}
+
+pub fn vr_of(name: &str) -> u32 {
+    quadblast::variables::by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+}
+
+/// The outputs of a model-crate simulation, in [`output_vrs`] order, as bits.
+pub fn model_output_bits(sim: &quadblast::model::Simulation) -> Vec<u64> {
+    let o = sim.outputs();
+    VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| match v.access {
+            Access::Output(get) => get(&o).to_bits(),
+            _ => unreachable!("an output reads the outputs"),
+        })
+        .collect()
+}
+
+/// A 36-case grid scenario (SPEC 8.3): d0 in {2.5 .. 15} m, ray i in 1..6.
+pub fn grid_case(k: usize) -> (f64, [f64; 3]) {
+    let d0 = 2.5 * (1 + k / 6) as f64;
+    let i = (k % 6) as f64;
+    let theta = (90.0 - 30.0 * i).to_radians();
+    let phi = (150.0 - 30.0 * i).to_radians();
+    (d0, [d0 * phi.sin() * theta.cos(), d0 * phi.sin() * theta.sin(), d0 * phi.cos()])
+}
+
+/// Runs one grid case through the FMU: 90 ms at h = 1e-4, outputs after every 10th step.
+pub fn run_grid_case(fmu: &Fmu, k: usize) -> Vec<u64> {
+    let (_, pos) = grid_case(k);
+    let vr = [vr_of("initial_x"), vr_of("initial_y"), vr_of("initial_z")];
+    assert_eq!(fmu.set_real(&vr, &pos), OK);
+    fmu.init(0.0, Some(0.09));
+    let mut out = Vec::with_capacity(37 * 91);
+    let h = 1e-4;
+    for n in 0..900 {
+        assert_eq!(fmu.step(n as f64 * h, h), OK, "case {k} step {n}: {:?}", fmu.host.entries().last());
+        if n % 10 == 9 {
+            out.extend(fmu.output_bits());
+        }
+    }
+    out
+}
