@@ -22,7 +22,8 @@
 //! After each episode every surviving instance is reset and runs a correct sequence
 //! whose outputs must equal, bit for bit, the model crate run directly.
 //!
-//! `QUADBLAST_FUZZ_CALLS` (default 100000) and `QUADBLAST_FUZZ_SEED` choose the run;
+//! `QUADBLAST_FUZZ_CALLS` (default 20000 in `cargo test`; `cargo xtask test` runs 100000
+//! against the packaged binary) and `QUADBLAST_FUZZ_SEED` choose the run;
 //! `cargo xtask fuzz --calls N --seed S` sets them.
 
 mod common;
@@ -1635,7 +1636,7 @@ fn env_u64(name: &str, default: u64) -> u64 {
 
 #[test]
 fn fuzzed_call_sequences() {
-    let calls = env_u64("QUADBLAST_FUZZ_CALLS", 100_000);
+    let calls = env_u64("QUADBLAST_FUZZ_CALLS", 20_000);
     let seed = env_u64("QUADBLAST_FUZZ_SEED", 0x5eed_2026_1213);
     let mut f = Fuzzer::new(seed);
     let started = std::time::Instant::now();

@@ -1,23 +1,311 @@
-//! Issue 4: the FMU never takes its host down (call-sequence fuzzing, leaks, threads).
-//! Owned by the robustness work; `main.rs` only dispatches here.
+//! Issue 4: the FMU never takes its host down (call fuzzing, libFuzzer targets, leaks,
+//! threads). Owned by the robustness work; `main.rs` only dispatches here.
+//!
+//! The checks themselves are Rust integration tests that load a built binary through
+//! its C ABI (`tests/fuzz_calls.rs`, `tests/threads.rs`, `tests/leaks.rs`, with the
+//! host in `tests/common/`); `QUADBLAST_LIB` points them at a binary other than the
+//! cdylib cargo just built. This module runs them with their knobs, under valgrind for
+//! the leak check, and against the packaged FMU's binary in `cargo xtask test`.
 
-use crate::util::{Failure, Project};
-use std::path::Path;
+use crate::util::{self, Failure, Project};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::traits::FmiImport;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
 
 /// Lines for the xtask usage text.
-pub const USAGE: &str = "";
+pub const USAGE: &str = "\
+  fuzz    [--calls N] [--seed S] [--lib PATH]: call-sequence fuzzer over the 34 FMI functions
+          (default 1000000 calls); --libfuzzer SECONDS [--target deserialize|parameters]: the
+          cargo-fuzz targets (nightly; installs cargo-fuzz into target/tools if missing)
+  leaks   [--cycles N] [--lib PATH]: N instantiate..free cycles under valgrind memcheck
+          (default 10000); fails on any byte definitely or indirectly lost
+";
+
+/// Calls the fuzzer makes in `cargo xtask test` (stage 5).
+const CI_FUZZ_CALLS: u64 = 100_000;
+/// Leak-check cycles in `cargo xtask test` (about a minute under valgrind).
+const CI_LEAK_CYCLES: u64 = 1_000;
+
+/// A `--name value` option of `args`, parsed.
+fn option<T: std::str::FromStr>(args: &[String], name: &str) -> Result<Option<T>, Failure> {
+    match args.iter().position(|a| a == name) {
+        None => Ok(None),
+        Some(i) => {
+            let text = args.get(i + 1).ok_or_else(|| Failure::new(format!("{name} needs a value")))?;
+            let clean = text.replace('_', "");
+            let parsed = if let Some(hex) = clean.strip_prefix("0x") {
+                u64::from_str_radix(hex, 16).ok().and_then(|v| v.to_string().parse().ok())
+            } else {
+                clean.parse().ok()
+            };
+            parsed.map(Some).ok_or_else(|| Failure::new(format!("{name} {text}: not a valid value")))
+        }
+    }
+}
+
+fn check_options(args: &[String], known: &[&str]) -> Result<(), Failure> {
+    let mut i = 0;
+    while i < args.len() {
+        if !known.contains(&args[i].as_str()) {
+            return Err(Failure::new(format!("unknown option {} (known: {})", args[i], known.join(", "))));
+        }
+        i += 2;
+    }
+    Ok(())
+}
 
 /// `cargo xtask fuzz ...`
-pub fn fuzz(_project: &Project, _args: &[String]) -> Result<(), Failure> {
-    Err(Failure::new("fuzz: not built yet"))
+pub fn fuzz(project: &Project, args: &[String]) -> Result<(), Failure> {
+    check_options(args, &["--calls", "--seed", "--lib", "--libfuzzer", "--target"])?;
+    if let Some(seconds) = option::<u64>(args, "--libfuzzer")? {
+        let targets: Vec<String> = match option::<String>(args, "--target")? {
+            Some(t) => vec![t],
+            None => LIBFUZZER_TARGETS.iter().map(|s| s.to_string()).collect(),
+        };
+        return libfuzzer(project, seconds, &targets);
+    }
+    let calls = option::<u64>(args, "--calls")?.unwrap_or(1_000_000);
+    let seed = option::<u64>(args, "--seed")?;
+    let lib = option::<PathBuf>(args, "--lib")?;
+    call_fuzzer(project, calls, seed, lib.as_deref())
 }
+
+/// The call-sequence fuzzer (tests/fuzz_calls.rs) with `calls` calls.
+fn call_fuzzer(project: &Project, calls: u64, seed: Option<u64>, lib: Option<&Path>) -> Result<(), Failure> {
+    let mut cmd = project.cargo();
+    cmd.args(["test", "--release", "--test", "fuzz_calls", "--", "--exact", "fuzzed_call_sequences", "--nocapture"])
+        .env("QUADBLAST_FUZZ_CALLS", calls.to_string());
+    if let Some(seed) = seed {
+        cmd.env("QUADBLAST_FUZZ_SEED", seed.to_string());
+    }
+    if let Some(lib) = lib {
+        cmd.env("QUADBLAST_LIB", absolute(lib)?);
+    }
+    util::run(&mut cmd)
+}
+
+fn absolute(p: &Path) -> Result<PathBuf, Failure> {
+    std::fs::canonicalize(p).map_err(|e| Failure::new(format!("{}: {e}", p.display())))
+}
+
+// ---------------------------------------------------------------------------------------
+// Leaks
+// ---------------------------------------------------------------------------------------
 
 /// `cargo xtask leaks ...`
-pub fn leaks(_project: &Project, _args: &[String]) -> Result<(), Failure> {
-    Err(Failure::new("leaks: not built yet"))
+pub fn leaks(project: &Project, args: &[String]) -> Result<(), Failure> {
+    check_options(args, &["--cycles", "--lib"])?;
+    let cycles = option::<u64>(args, "--cycles")?.unwrap_or(10_000);
+    let lib = option::<PathBuf>(args, "--lib")?;
+    let lib = lib.as_deref().map(absolute).transpose()?;
+    let report = leak_check(project, cycles, lib.as_deref())?;
+    println!("{report}");
+    Ok(())
 }
 
-/// The bounded checks `cargo xtask test` runs after the Python suite.
-pub fn ci_stage(_project: &Project, _fmu: &Path) -> Result<(), Failure> {
+/// The path of an integration test's binary, built by `cargo test --no-run`.
+fn test_binary(project: &Project, test: &str) -> Result<PathBuf, Failure> {
+    let out = util::output(project.cargo().args([
+        "test",
+        "--release",
+        "--test",
+        test,
+        "--no-run",
+        "--message-format=json",
+    ]))?;
+    for line in out.lines() {
+        let Ok(v) = serde_json::from_str::<serde_json::Value>(line) else { continue };
+        if v["reason"] == "compiler-artifact" && v["target"]["name"] == test {
+            if let Some(exe) = v["executable"].as_str() {
+                return Ok(PathBuf::from(exe));
+            }
+        }
+    }
+    Err(Failure::new(format!("cargo did not report the executable of test {test}")))
+}
+
+/// Bytes in one line of valgrind's LEAK SUMMARY, e.g. "definitely lost: 1,024 bytes in 2 blocks".
+fn lost_bytes(log: &str, kind: &str) -> Option<u64> {
+    log.lines().find_map(|l| {
+        let rest = &l[l.find(kind)? + kind.len()..];
+        let number: String = rest.trim_start().chars().take_while(|c| c.is_ascii_digit() || *c == ',').collect();
+        number.replace(',', "").parse().ok()
+    })
+}
+
+/// Runs `cycles` leak cycles (tests/leaks.rs) under valgrind memcheck; the summary line.
+fn leak_check(project: &Project, cycles: u64, lib: Option<&Path>) -> Result<String, Failure> {
+    if Command::new("valgrind").arg("--version").output().is_err() {
+        return Err(Failure::new("valgrind is not installed (Debian: apt-get install valgrind)"));
+    }
+    let exe = test_binary(project, "leaks")?;
+    let dir = project.target.join("robustness");
+    std::fs::create_dir_all(&dir)?;
+    let log_path = dir.join("valgrind-leaks.txt");
+    let mut cmd = Command::new("valgrind");
+    cmd.arg("--leak-check=full")
+        .arg("--show-leak-kinds=definite,indirect")
+        .arg("--errors-for-leak-kinds=definite,indirect")
+        .arg("--error-exitcode=99")
+        .arg(format!("--log-file={}", log_path.display()))
+        .arg(&exe)
+        .args(["--exact", "leak_cycles", "--test-threads", "1", "--nocapture"])
+        .env("QUADBLAST_LEAK_CYCLES", cycles.to_string());
+    if let Some(lib) = lib {
+        cmd.env("QUADBLAST_LIB", lib);
+    }
+    let started = Instant::now();
+    let run = util::run(&mut cmd);
+    let seconds = started.elapsed().as_secs_f64();
+    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
+    let all_freed = log.contains("All heap blocks were freed");
+    let definite = lost_bytes(&log, "definitely lost:").or(all_freed.then_some(0));
+    let indirect = lost_bytes(&log, "indirectly lost:").or(all_freed.then_some(0));
+    let errors = log.lines().find(|l| l.contains("ERROR SUMMARY")).map(|l| l.split("==").last().unwrap_or(l).trim().to_string());
+    let (Some(definite), Some(indirect)) = (definite, indirect) else {
+        return Err(Failure::new(format!(
+            "no leak summary in {} (did valgrind run?){}",
+            project.show(&log_path),
+            run.err().map_or(String::new(), |f| format!(": {}", f.message))
+        )));
+    };
+    let summary = format!(
+        "leaks: {cycles} cycles under valgrind memcheck in {seconds:.0} s: {definite} bytes definitely lost, {indirect} bytes indirectly lost; {} (log: {})",
+        errors.as_deref().unwrap_or("no error summary"),
+        project.show(&log_path)
+    );
+    if definite != 0 || indirect != 0 {
+        return Err(Failure::new(summary));
+    }
+    run.map_err(|f| Failure::new(format!("{summary}\n{}", f.message)))?;
+    Ok(summary)
+}
+
+// ---------------------------------------------------------------------------------------
+// libFuzzer (cargo fuzz)
+// ---------------------------------------------------------------------------------------
+
+/// The targets in fuzz/fuzz_targets/.
+const LIBFUZZER_TARGETS: &[&str] = &["deserialize", "parameters"];
+
+/// cargo-fuzz: on PATH, in target/tools, or installed there now.
+fn cargo_fuzz(project: &Project) -> Result<PathBuf, Failure> {
+    let tools = project.target.join("tools");
+    let local = tools.join("bin").join("cargo-fuzz");
+    if local.is_file() {
+        return Ok(local);
+    }
+    if Command::new("cargo-fuzz").arg("--version").output().is_ok_and(|o| o.status.success()) {
+        return Ok(PathBuf::from("cargo-fuzz"));
+    }
+    util::banner("installing cargo-fuzz into target/tools (once)");
+    util::run(project.cargo().args(["install", "cargo-fuzz", "--locked", "--root"]).arg(&tools))?;
+    Ok(local)
+}
+
+/// Runs each target for `seconds` seconds (libFuzzer -max_total_time); a crash, a
+/// panic or a leak found by libFuzzer fails the run (its reproducer is kept in
+/// fuzz/artifacts/<target>/).
+fn libfuzzer(project: &Project, seconds: u64, targets: &[String]) -> Result<(), Failure> {
+    for t in targets {
+        if !LIBFUZZER_TARGETS.contains(&t.as_str()) {
+            return Err(Failure::new(format!("unknown libFuzzer target {t} (known: {})", LIBFUZZER_TARGETS.join(", "))));
+        }
+    }
+    let cargo_fuzz = cargo_fuzz(project)?;
+    let fuzz_dir = project.root.join("fuzz");
+    for t in targets {
+        util::banner(&format!("libFuzzer: {t} for {seconds} s"));
+        let corpus = project.target.join("fuzz-corpus").join(t);
+        std::fs::create_dir_all(&corpus)?;
+        let mut cmd = Command::new(&cargo_fuzz);
+        cmd.current_dir(&fuzz_dir)
+            .env("RUSTUP_TOOLCHAIN", "nightly")
+            .env("CARGO_TARGET_DIR", project.target.join("fuzz"))
+            .args(["fuzz", "run", "--fuzz-dir", "."])
+            .arg(t)
+            .arg(&corpus)
+            .arg("--")
+            .arg(format!("-max_total_time={seconds}"))
+            .arg("-timeout=10")
+            .arg("-rss_limit_mb=2048");
+        util::run(&mut cmd)?;
+    }
     Ok(())
+}
+
+// ---------------------------------------------------------------------------------------
+// cargo xtask test, stage 5
+// ---------------------------------------------------------------------------------------
+
+/// The shared library inside `fmu`, copied to target/robustness/ (the import's
+/// temporary folder goes away with it).
+fn fmu_binary(project: &Project, fmu: &Path) -> Result<PathBuf, Failure> {
+    let import: Fmi2Import =
+        fmi::import::from_path(fmu).map_err(|e| Failure::new(format!("cannot unpack {}: {e}", fmu.display())))?;
+    let lib = import
+        .shared_lib_path("QuadBlast")
+        .map_err(|e| Failure::new(format!("no binary for this platform in {}: {e}", fmu.display())))?;
+    let dir = project.target.join("robustness");
+    std::fs::create_dir_all(&dir)?;
+    let dest = dir.join(lib.file_name().unwrap_or_else(|| "QuadBlast.so".as_ref()));
+    std::fs::copy(&lib, &dest).map_err(|e| Failure::new(format!("copy {}: {e}", lib.display())))?;
+    Ok(dest)
+}
+
+/// The bounded checks `cargo xtask test` runs after the Python suite, on the packaged
+/// FMU's binary: 1e5 fuzzed calls, 8 threads over the 36-case grid and the two-process
+/// determinism check, and 1000 leak cycles under valgrind.
+pub fn ci_stage(project: &Project, fmu: &Path) -> Result<(), Failure> {
+    let lib = fmu_binary(project, fmu)?;
+    println!("robustness: checking {} (from {})", project.show(&lib), project.show(fmu));
+    let mut times = Vec::new();
+
+    let started = Instant::now();
+    call_fuzzer(project, CI_FUZZ_CALLS, None, Some(&lib))?;
+    times.push(format!("fuzzer {CI_FUZZ_CALLS} calls {:.0} s", started.elapsed().as_secs_f64()));
+
+    let started = Instant::now();
+    util::run(
+        project
+            .cargo()
+            .args(["test", "--release", "--test", "threads", "--", "--nocapture"])
+            .env("QUADBLAST_LIB", &lib),
+    )?;
+    times.push(format!("threads + determinism {:.0} s", started.elapsed().as_secs_f64()));
+
+    let started = Instant::now();
+    let summary = leak_check(project, CI_LEAK_CYCLES, Some(&lib))?;
+    println!("{summary}");
+    times.push(format!("leaks {CI_LEAK_CYCLES} cycles {:.0} s", started.elapsed().as_secs_f64()));
+
+    println!("robustness: passed ({})", times.join(", "));
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn valgrind_summary_is_read() {
+        let log = "==1== LEAK SUMMARY:\n==1==    definitely lost: 1,024 bytes in 2 blocks\n==1==    indirectly lost: 0 bytes in 0 blocks\n";
+        assert_eq!(lost_bytes(log, "definitely lost:"), Some(1024));
+        assert_eq!(lost_bytes(log, "indirectly lost:"), Some(0));
+        assert_eq!(lost_bytes("nothing", "definitely lost:"), None);
+    }
+
+    #[test]
+    fn options_are_parsed() {
+        let args: Vec<String> = ["--calls", "1_000", "--seed", "0x10"].iter().map(|s| s.to_string()).collect();
+        assert_eq!(option::<u64>(&args, "--calls").unwrap(), Some(1000));
+        assert_eq!(option::<u64>(&args, "--seed").unwrap(), Some(16));
+        assert_eq!(option::<u64>(&args, "--cycles").unwrap(), None);
+        assert!(check_options(&args, &["--calls", "--seed"]).is_ok());
+        assert!(check_options(&args, &["--calls"]).is_err());
+        let bad: Vec<String> = ["--calls", "many"].iter().map(|s| s.to_string()).collect();
+        assert!(option::<u64>(&bad, "--calls").is_err());
+    }
 }

@@ -1,0 +1,71 @@
+//! The leak-check cycle (issue 4): instantiate / setup / initialize / 10 steps / get,
+//! serialize, deserialize, set and free FMU states / a few refused calls / terminate /
+//! free, through the built shared library's C ABI.
+//!
+//! `cargo test` runs `QUADBLAST_LEAK_CYCLES` cycles (default 200) natively and checks
+//! that every cycle gives the same outputs; `cargo xtask leaks [--cycles N]` runs this
+//! test binary under valgrind memcheck and requires 0 bytes definitely or indirectly
+//! lost.
+
+mod common;
+
+use common::*;
+use fmi_sys::fmi2::*;
+
+fn cycles() -> usize {
+    std::env::var("QUADBLAST_LEAK_CYCLES").ok().filter(|s| !s.is_empty()).map_or(200, |s| s.parse().expect("QUADBLAST_LEAK_CYCLES"))
+}
+
+/// One cycle; returns the outputs after the 10th step and after the restored state's step.
+fn cycle(k: usize) -> Vec<u64> {
+    let api = api();
+    let fmu = Fmu::new(&format!("leak {k}"), k % 2 == 0);
+    // Refused calls allocate messages too.
+    assert_eq!(fmu.step(0.0, 1e-3), ERROR);
+    assert_eq!(fmu.set_real(&[100], &[1.0]), ERROR);
+    assert_eq!(fmu.setup(0.0, Some(0.09)), OK);
+    assert_eq!(fmu.enter(), OK);
+    assert_eq!(fmu.exit(), OK);
+    let h = 1e-4; // the default experiment's step size
+    for n in 0..10 {
+        assert_eq!(fmu.step(n as f64 * h, h), OK);
+    }
+    let mut out = fmu.output_bits();
+    let s = fmu.get_state();
+    let bytes = fmu.serialize(s);
+    let (status, s2) = fmu.deserialize(&bytes);
+    assert_eq!(status, OK);
+    let (bad, none) = fmu.deserialize(&bytes[..bytes.len() / 2]);
+    assert_eq!((bad, none.is_null()), (ERROR, true));
+    assert_eq!(fmu.step(10.0 * h, h), OK);
+    assert_eq!(fmu.set_state(s2), OK);
+    assert_eq!(fmu.step(10.0 * h, h), OK);
+    out.extend(fmu.output_bits());
+    fmu.free_state(s);
+    fmu.free_state(s2);
+    assert_eq!(fmu.terminate(), OK);
+    assert_eq!(fmu.terminate(), ERROR, "terminate twice");
+    // A refused instantiation (wrong GUID) must not leak either.
+    let host = Host::default();
+    let cb = callbacks(&host, true);
+    let c = unsafe {
+        (api.fmi2Instantiate)(c"x".as_ptr(), fmi2Type_fmi2CoSimulation, c"{wrong}".as_ptr(), std::ptr::null(), &cb, 0, 0)
+    };
+    assert!(c.is_null());
+    drop(fmu); // fmi2FreeInstance
+    out
+}
+
+#[test]
+fn leak_cycles() {
+    let n = cycles();
+    let first = cycle(0);
+    for k in 1..n {
+        assert!(cycle(k) == first, "cycle {k} gave other outputs");
+    }
+    if std::env::var_os("QUADBLAST_LEAK_SELFTEST").is_some() {
+        // Proves the valgrind check can fail: 4096 bytes nobody points to any more.
+        std::mem::forget(std::hint::black_box(vec![7u8; 4096]));
+    }
+    eprintln!("leak_cycles: {n} cycles through {}", api().path.display());
+}

@@ -1,0 +1,126 @@
+//! Threads and determinism (issue 4), through the built shared library's C ABI:
+//!
+//! - 8 threads, each running instances over the paper's 36-case grid (SPEC 8.3) at the
+//!   same time, give outputs bit-identical to a serial run of the same cases;
+//! - the same scenario run in two separate processes gives bit-identical outputs (and
+//!   equal to the run in this process).
+
+mod common;
+
+use common::*;
+use std::process::Command;
+
+const THREADS: usize = 8;
+const CASES: usize = 36;
+
+#[test]
+fn eight_threads_over_the_grid_equal_the_serial_run() {
+    let serial: Vec<Vec<u64>> = (0..CASES)
+        .map(|k| {
+            let fmu = Fmu::new(&format!("serial {k}"), false);
+            run_grid_case(&fmu, k)
+        })
+        .collect();
+    // The cases differ (a test that compares equal things proves nothing).
+    for k in 1..CASES {
+        assert_ne!(serial[k], serial[0], "case {k} equals case 0");
+    }
+    let barrier = std::sync::Arc::new(std::sync::Barrier::new(THREADS));
+    let handles: Vec<_> = (0..THREADS)
+        .map(|t| {
+            let barrier = barrier.clone();
+            std::thread::spawn(move || {
+                barrier.wait();
+                // Each thread walks the grid from its own starting case, so that
+                // different cases run at the same time; two instances live at once.
+                let mut results = vec![Vec::new(); CASES];
+                for j in (0..CASES).step_by(2) {
+                    let (a, b) = ((t * 5 + j) % CASES, (t * 5 + j + 1) % CASES);
+                    let fa = Fmu::new(&format!("thread {t} case {a}"), t % 2 == 0);
+                    let fb = Fmu::new(&format!("thread {t} case {b}"), false);
+                    results[a] = run_grid_case(&fa, a);
+                    results[b] = run_grid_case(&fb, b);
+                }
+                results
+            })
+        })
+        .collect();
+    for (t, h) in handles.into_iter().enumerate() {
+        let results = h.join().expect("thread panicked");
+        for k in 0..CASES {
+            assert!(results[k] == serial[k], "thread {t}, case {k}: outputs differ from the serial run");
+        }
+    }
+}
+
+/// The scenario of the determinism check: grid case 1 (the default scenario) with thrust
+/// changes at communication points, an FMU state saved, serialized and restored.
+fn scenario() -> Vec<u64> {
+    let fmu = Fmu::new("determinism", false);
+    fmu.init(0.0, Some(0.09));
+    let thrust = [vr_of("thrust_1"), vr_of("thrust_2"), vr_of("thrust_3"), vr_of("thrust_4")];
+    let mut out = Vec::new();
+    let mut t = 0.0;
+    let h = 1e-4;
+    for n in 0..900 {
+        if n % 150 == 75 {
+            let k = n as f64 / 900.0;
+            assert_eq!(fmu.set_real(&thrust, &[4.905 + k, 4.905 - k, 4.905, 4.905 + 0.5 * k]), OK);
+        }
+        if n == 450 {
+            // Through the serialized form and back.
+            let s = fmu.get_state();
+            let bytes = fmu.serialize(s);
+            fmu.free_state(s);
+            let (status, s) = fmu.deserialize(&bytes);
+            assert_eq!(status, OK);
+            assert_eq!(fmu.set_state(s), OK);
+            fmu.free_state(s);
+        }
+        assert_eq!(fmu.step(t, h), OK, "{:?}", fmu.host.entries().last());
+        t += h;
+        if n % 5 == 4 {
+            out.extend(fmu.output_bits());
+        }
+    }
+    out
+}
+
+const CHILD_ENV: &str = "QUADBLAST_DETERMINISM_OUT";
+
+/// Run by [`two_processes_give_identical_outputs`] in a child process.
+#[test]
+#[ignore = "helper: the determinism test runs it in child processes"]
+fn determinism_child() {
+    let path = std::env::var(CHILD_ENV).expect("run by two_processes_give_identical_outputs");
+    let text: String = scenario().iter().map(|b| format!("{b:016x}\n")).collect();
+    std::fs::write(path, text).unwrap();
+}
+
+#[test]
+fn two_processes_give_identical_outputs() {
+    let exe = std::env::current_exe().unwrap();
+    let dir = std::env::temp_dir().join(format!("quadblast-determinism-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut runs = Vec::new();
+    for k in 0..2 {
+        let out = dir.join(format!("run{k}.txt"));
+        let status = Command::new(&exe)
+            .args(["--ignored", "--exact", "determinism_child", "--test-threads", "1"])
+            .env(CHILD_ENV, &out)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .unwrap();
+        assert!(status.success(), "child process {k} failed");
+        let text = std::fs::read_to_string(&out).unwrap();
+        let bits: Vec<u64> = text.lines().map(|l| u64::from_str_radix(l, 16).unwrap()).collect();
+        runs.push(bits);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    let here = scenario();
+    assert_eq!(runs[0].len(), 37 * 180);
+    assert!(runs[0] == runs[1], "two processes gave different outputs");
+    assert!(runs[0] == here, "a child process and this one gave different outputs");
+    // The scenario is not trivial: the thrust changes moved the vehicle.
+    assert_ne!(runs[0][..37], runs[0][runs[0].len() - 37..]);
+}
