@@ -15,8 +15,7 @@ use std::process::Command;
 use std::time::Instant;
 
 /// Lines for the xtask usage text.
-pub const USAGE: &str = "\
-  fuzz    [--calls N] [--seed S] [--lib PATH]: call-sequence fuzzer over the 34 FMI functions
+pub const USAGE: &str = "  fuzz    [--calls N] [--seed S] [--lib PATH]: call-sequence fuzzer over the 34 FMI functions
           (default 1000000 calls); --libfuzzer SECONDS [--target deserialize|parameters]: the
           cargo-fuzz targets (nightly; installs cargo-fuzz into target/tools if missing)
   leaks   [--cycles N] [--lib PATH]: N instantiate..free cycles under valgrind memcheck
@@ -220,6 +219,7 @@ fn libfuzzer(project: &Project, seconds: u64, targets: &[String]) -> Result<(), 
         util::banner(&format!("libFuzzer: {t} for {seconds} s"));
         let corpus = project.target.join("fuzz-corpus").join(t);
         std::fs::create_dir_all(&corpus)?;
+        write_seeds(&corpus, t)?;
         let mut cmd = Command::new(&cargo_fuzz);
         cmd.current_dir(&fuzz_dir)
             .env("RUSTUP_TOOLCHAIN", "nightly")
@@ -232,6 +232,65 @@ fn libfuzzer(project: &Project, seconds: u64, targets: &[String]) -> Result<(), 
             .arg("-timeout=10")
             .arg("-rss_limit_mb=2048");
         util::run(&mut cmd)?;
+    }
+    Ok(())
+}
+
+/// Valid inputs to start from (libFuzzer mutates them): serialized FMU states before and
+/// after initialization and mid-run, their simulation blocks, parameter blocks.
+fn write_seeds(corpus: &Path, target: &str) -> Result<(), Failure> {
+    use quadblast::fmu::instance::{encode_state, InstantiateArgs, Instance, StateSlot};
+    use quadblast::model::{encode_parameters, Parameters, Simulation, SolverKind, WaveGeometry};
+    let guid = quadblast::variables::guid_str();
+    let mut seeds: Vec<Vec<u8>> = Vec::new();
+    if target == "deserialize" {
+        let args = InstantiateArgs {
+            instance_name: Some("seed"),
+            fmu_type: 1, // fmi2CoSimulation
+            guid: Some(guid),
+            resource_location: None,
+            visible: false,
+            logging_on: false,
+        };
+        let mut inst = Instance::instantiate(&args, None).ok_or_else(|| Failure::new("seed instance"))?;
+        let snap = |inst: &mut Instance, seeds: &mut Vec<Vec<u8>>| {
+            if let (_, Some(s)) = inst.get_fmu_state(Some(StateSlot::Null)) {
+                let mut b = vec![0u8];
+                b.extend(encode_state(&s, guid));
+                seeds.push(b);
+            }
+        };
+        snap(&mut inst, &mut seeds);
+        inst.enter_initialization_mode();
+        inst.exit_initialization_mode();
+        snap(&mut inst, &mut seeds);
+        for n in 0..60 {
+            inst.do_step(n as f64 * 1e-4, 1e-4, false);
+        }
+        snap(&mut inst, &mut seeds);
+        let mut sim = Simulation::new(&Parameters::default(), 0.0, [4.905; 4], None, Some(0.09))
+            .map_err(|e| Failure::new(e.to_string()))?;
+        for _ in 0..2 {
+            let bytes = sim.serialize(guid);
+            let mut b = vec![1u8];
+            b.extend_from_slice(&bytes[8..bytes.len() - 8]);
+            seeds.push(b);
+            sim.advance(6e-3).map_err(|e| Failure::new(e.to_string()))?;
+        }
+    } else {
+        let mut p = Parameters::default();
+        for k in 0..3 {
+            let mut b = Vec::new();
+            encode_parameters(&p, &mut b);
+            seeds.push(b[1..].to_vec());
+            match k {
+                0 => p.solver = SolverKind::FixedStep,
+                _ => p.wave_geometry = WaveGeometry::Spherical,
+            }
+        }
+    }
+    for (k, b) in seeds.iter().enumerate() {
+        std::fs::write(corpus.join(format!("seed-{k}")), b)?;
     }
     Ok(())
 }
