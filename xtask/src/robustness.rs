@@ -16,8 +16,9 @@ use std::time::Instant;
 
 /// Lines for the xtask usage text.
 pub const USAGE: &str = "  fuzz    [--calls N] [--seed S] [--lib PATH]: call-sequence fuzzer over the 34 FMI functions
-          (default 1000000 calls); --libfuzzer SECONDS [--target deserialize|parameters]: the
-          cargo-fuzz targets (nightly; installs cargo-fuzz into target/tools if missing)
+          (default 1000000 calls); --libfuzzer SECONDS [--target deserialize|parameters]
+          [--debug-assertions]: the cargo-fuzz targets (nightly; installs cargo-fuzz into
+          target/tools if missing)
   leaks   [--cycles N] [--lib PATH]: N instantiate..free cycles under valgrind memcheck
           (default 10000); fails on any byte definitely or indirectly lost
 ";
@@ -57,13 +58,17 @@ fn check_options(args: &[String], known: &[&str]) -> Result<(), Failure> {
 
 /// `cargo xtask fuzz ...`
 pub fn fuzz(project: &Project, args: &[String]) -> Result<(), Failure> {
+    // The one flag without a value.
+    let debug_assertions = args.iter().any(|a| a == "--debug-assertions");
+    let args: Vec<String> = args.iter().filter(|a| *a != "--debug-assertions").cloned().collect();
+    let args = &args[..];
     check_options(args, &["--calls", "--seed", "--lib", "--libfuzzer", "--target"])?;
     if let Some(seconds) = option::<u64>(args, "--libfuzzer")? {
         let targets: Vec<String> = match option::<String>(args, "--target")? {
             Some(t) => vec![t],
             None => LIBFUZZER_TARGETS.iter().map(|s| s.to_string()).collect(),
         };
-        return libfuzzer(project, seconds, &targets);
+        return libfuzzer(project, seconds, &targets, debug_assertions);
     }
     let calls = option::<u64>(args, "--calls")?.unwrap_or(1_000_000);
     let seed = option::<u64>(args, "--seed")?;
@@ -207,7 +212,10 @@ fn cargo_fuzz(project: &Project) -> Result<PathBuf, Failure> {
 /// Runs each target for `seconds` seconds (libFuzzer -max_total_time); a crash, a
 /// panic or a leak found by libFuzzer fails the run (its reproducer is kept in
 /// fuzz/artifacts/<target>/).
-fn libfuzzer(project: &Project, seconds: u64, targets: &[String]) -> Result<(), Failure> {
+///
+/// The targets are built like the shipped binary (`-O`: release, no debug assertions);
+/// `debug_assertions` adds them and overflow checks (cargo fuzz's own default).
+fn libfuzzer(project: &Project, seconds: u64, targets: &[String], debug_assertions: bool) -> Result<(), Failure> {
     for t in targets {
         if !LIBFUZZER_TARGETS.contains(&t.as_str()) {
             return Err(Failure::new(format!("unknown libFuzzer target {t} (known: {})", LIBFUZZER_TARGETS.join(", "))));
@@ -225,6 +233,7 @@ fn libfuzzer(project: &Project, seconds: u64, targets: &[String]) -> Result<(), 
             .env("RUSTUP_TOOLCHAIN", "nightly")
             .env("CARGO_TARGET_DIR", project.target.join("fuzz"))
             .args(["fuzz", "run", "--fuzz-dir", "."])
+            .arg(if debug_assertions { "--debug-assertions" } else { "--release" })
             .arg(t)
             .arg(&corpus)
             .arg("--")
