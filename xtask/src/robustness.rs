@@ -313,9 +313,11 @@ fn write_seeds(corpus: &Path, target: &str) -> Result<(), Failure> {
 fn fmu_binary(project: &Project, fmu: &Path) -> Result<PathBuf, Failure> {
     let import: Fmi2Import =
         fmi::import::from_path(fmu).map_err(|e| Failure::new(format!("cannot unpack {}: {e}", fmu.display())))?;
-    let lib = import
-        .shared_lib_path("QuadBlast")
-        .map_err(|e| Failure::new(format!("no binary for this platform in {}: {e}", fmu.display())))?;
+    let lib = import.archive_path().join(
+        import
+            .shared_lib_path("QuadBlast")
+            .map_err(|e| Failure::new(format!("no binary for this platform in {}: {e}", fmu.display())))?,
+    );
     let dir = project.target.join("robustness");
     std::fs::create_dir_all(&dir)?;
     let dest = dir.join(lib.file_name().unwrap_or_else(|| "QuadBlast.so".as_ref()));
