@@ -138,8 +138,9 @@ struct Shadow {
     stop: Option<f64>,
     time: f64,
     has_sim: bool,
-    /// An invalid parameter value is set: fmi2ExitInitializationMode must fail.
-    bad_params: bool,
+    /// An invalid parameter value is set: fmi2ExitInitializationMode must fail
+    /// (`None`: it may, a motor sphere may touch the charge).
+    bad_params: Option<bool>,
     inputs: [f64; 4],
     /// Values set since the start values (by value reference).
     reals: BTreeMap<u32, f64>,
@@ -160,7 +161,7 @@ impl Shadow {
             stop: None,
             time: 0.0,
             has_sim: false,
-            bad_params: false,
+            bad_params: Some(false),
             inputs: [quadblast::model::params::HOVER_THRUST; 4],
             reals: BTreeMap::new(),
             ints: BTreeMap::new(),
@@ -681,9 +682,11 @@ impl Fuzzer {
                 self.sh(i).st = St::InitializationMode;
             }
             "fmi2ExitInitializationMode" => {
-                let bad = self.sh(i).bad_params;
+                let certain = self.sh(i).bad_params;
+                // Uncertain: a motor on the charge, or not; either is right.
+                let bad = certain.unwrap_or(s == ERROR);
                 if bad {
-                    self.check(i, func, s, ERROR, None);
+                    self.check(i, func, s, ERROR, if certain.is_none() { Some("charge") } else { None });
                     self.sh(i).st = St::Error;
                 } else {
                     self.check(i, func, s, OK, None);
@@ -1051,7 +1054,7 @@ impl Fuzzer {
                 _ => unreachable!(),
             }
         }
-        sh.bad_params = !shadow_params_valid(sh);
+        sh.bad_params = if !shadow_params_valid(sh) { Some(true) } else { shadow_geometry_clear(sh).map(|clear| !clear) };
     }
 
     fn strings(&mut self, i: usize) {
@@ -1614,7 +1617,13 @@ fn shadow_params_valid(sh: &Shadow) -> bool {
             return false;
         }
     }
-    // Nasty values on the geometry may put a sphere on the charge (refused too).
+    true
+}
+
+/// Can a sphere touch the charge? `Some(true)`: surely not; `Some(false)`: the body
+/// sphere surely does; `None`: a motor may (it depends on the attitude). Nasty values
+/// on the geometry get here.
+fn shadow_geometry_clear(sh: &Shadow) -> Option<bool> {
     let p = Parameters::default();
     let get = |n: &str, d: f64| *sh.reals.get(&vr_of(n)).unwrap_or(&d);
     let rel = [
@@ -1623,8 +1632,13 @@ fn shadow_params_valid(sh: &Shadow) -> bool {
         get("initial_z", p.initial_z) - get("blast_z", p.blast_z),
     ];
     let d = (rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]).sqrt();
-    let reach = get("body_radius", p.body_radius) + get("arm_length", p.arm_length) + get("motor_radius", p.motor_radius) * 2.0;
-    d > reach + 0.5
+    let (rb, rm, arm) = (get("body_radius", p.body_radius), get("motor_radius", p.motor_radius), get("arm_length", p.arm_length));
+    if !(d > rb) {
+        return Some(false);
+    }
+    // A motor centre lies at rb + arm from G: its distance to the charge is at least
+    // |d - (rb + arm)|.
+    ((d - (rb + arm)).abs() > rm * (1.0 + 1e-9) + 1e-12).then_some(true)
 }
 
 fn env_u64(name: &str, default: u64) -> u64 {
