@@ -1499,6 +1499,12 @@ impl Fuzzer {
             assert!(slot.is_null());
             return;
         }
+        if s != OK {
+            // Bytes this FMU wrote and now refuses: say why (the instance may have no logger).
+            let why = quadblast::fmu::instance::decode_state(&data, variables::guid_str()).err();
+            let sh = &self.bytes[pick.unwrap()].shadow;
+            self.fail(&format!("{func}: its own serialized state refused: {why:?} (saved in {:?}, extreme parameters {})", sh.st, sh.extreme));
+        }
         self.check(i, func, s, OK, None);
         assert!(!slot.is_null());
         let shadow = self.bytes[pick.unwrap()].shadow.clone();

@@ -1,0 +1,43 @@
+//! An FMU state taken late in a run (t > ~16 s, or any time when the start time is
+//! far from 0) must deserialize and continue bit for bit, like one taken early.
+//!
+//! Open defect found by the call fuzzer (`cargo xtask fuzz --calls 1000000 --seed
+//! 20261213`): `Stepper::decode` (src/model/integrator.rs) refuses "dense output
+//! inconsistent with its step" because it compares h_dense with (t1 - t0) to a
+//! relative 1e-12, while t1 - t0 carries a rounding error of about |t| * 2.2e-16 / h
+//! relative (7e-12 at t = 30 s, h = 1e-3). About half of the snapshots after t = 16 s
+//! of the t_det = 30 s scenario are refused. Ignored until the model's check is fixed;
+//! run it with `cargo test --release --test state_restore_late -- --ignored`.
+
+mod common;
+
+use common::*;
+
+#[test]
+#[ignore = "open model defect: integrator.rs decode tolerance (see the file's comment)"]
+fn a_state_taken_after_thirty_seconds_restores_bit_for_bit() {
+    let a = Fmu::new("late", false);
+    assert_eq!(a.set_real(&[vr_of("detonation_time")], &[30.0]), OK);
+    a.init(0.0, None);
+    let h = 1e-3;
+    let mut t = 0.0;
+    let mut refused = 0;
+    let mut tried = 0;
+    for n in 0..30_010 {
+        assert_eq!(a.step(t, h), OK);
+        t += h;
+        if n % 500 == 499 {
+            let s = a.get_state();
+            let bytes = a.serialize(s);
+            a.free_state(s);
+            let (status, s2) = a.deserialize(&bytes);
+            tried += 1;
+            if status != OK {
+                refused += 1;
+            } else {
+                a.free_state(s2);
+            }
+        }
+    }
+    assert_eq!(refused, 0, "{refused} of {tried} serialized states refused by the FMU that wrote them");
+}
