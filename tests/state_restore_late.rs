@@ -1,20 +1,17 @@
 //! An FMU state taken late in a run (t > ~16 s, or any time when the start time is
 //! far from 0) must deserialize and continue bit for bit, like one taken early.
 //!
-//! Open defect found by the call fuzzer (`cargo xtask fuzz --calls 1000000 --seed
-//! 20261213`): `Stepper::decode` (src/model/integrator.rs) refuses "dense output
-//! inconsistent with its step" because it compares h_dense with (t1 - t0) to a
-//! relative 1e-12, while t1 - t0 carries a rounding error of about |t| * 2.2e-16 / h
-//! relative (7e-12 at t = 30 s, h = 1e-3). About half of the snapshots after t = 16 s
-//! of the t_det = 30 s scenario are refused. Ignored until the model's check is fixed;
-//! run it with `cargo test --release --test state_restore_late -- --ignored`.
+//! Found by the call fuzzer (`cargo xtask fuzz --calls 1000000 --seed 20261213`):
+//! `Stepper::decode` compared the dense output's step with t1 - t0 to a relative
+//! 1e-12 only, while t1 - t0 carries a rounding error of a few ulps of t (7e-12
+//! relative at t = 30 s, h = 1e-3), so about half of the snapshots after t = 16 s of
+//! the t_det = 30 s scenario were refused. The check now allows that rounding.
 
 mod common;
 
 use common::*;
 
 #[test]
-#[ignore = "open model defect: integrator.rs decode tolerance (see the file's comment)"]
 fn a_state_taken_after_thirty_seconds_restores_bit_for_bit() {
     let a = Fmu::new("late", false);
     assert_eq!(a.set_real(&[vr_of("detonation_time")], &[30.0]), OK);

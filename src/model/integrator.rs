@@ -253,7 +253,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && g1.iter().all(|g| !g.is_infinite())) {
             return Err("non-finite integrator state".into());
         }
-        if dense_ready && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12)) {
+        // The dense output's step h_dense was the step taken; t1 - t0 is that step after
+        // rounding t0 + h_dense, so it may exceed h_dense by a few ulps of the time itself
+        // (7e-12 relative at t = 30 s with h = 1e-3), not only by a relative 1e-12.
+        let rounding = 4.0 * f64::EPSILON * t0.abs().max(t1.abs());
+        if dense_ready && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
         Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, f1, f1_ready, h, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })

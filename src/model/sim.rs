@@ -31,6 +31,18 @@ pub struct Outputs {
     pub wind: [f64; 3],
 }
 
+impl Outputs {
+    /// Every output is a finite number.
+    pub fn is_finite(&self) -> bool {
+        let scalars = [
+            self.x, self.y, self.z, self.vx, self.vy, self.vz, self.roll, self.pitch, self.yaw, self.p, self.q, self.r,
+            self.qw, self.qx, self.qy, self.qz, self.peak_blast_force, self.peak_blast_moment, self.overpressure,
+        ];
+        let vectors = [self.blast_force, self.blast_moment, self.drag_force, self.drag_moment, self.blast_impulse, self.wind];
+        scalars.iter().chain(vectors.iter().flatten()).all(|v| v.is_finite())
+    }
+}
+
 /// Calculated parameters (SPEC 8.2).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Calculated {
@@ -687,7 +699,7 @@ impl Simulation {
         if !method_ok {
             return Err(bad("the integrator settings do not match the parameters".into()));
         }
-        Ok(Simulation {
+        let sim = Simulation {
             model: Model::new(&params),
             params,
             stepper,
@@ -705,7 +717,20 @@ impl Simulation {
             warned,
             pending_warnings,
             outputs_cache: Cell::new(None),
-        })
+        };
+        // A block whose checksum holds but whose contents do not fit together (a state on
+        // the charge, say) would give non-finite loads from a finite state: refuse it here
+        // rather than answer such outputs later.
+        for (what, y) in [("state", &sim.state), ("integrator state", &sim.stepper.y1)] {
+            let (clearance, sphere) = sim.model.clearance(y);
+            if clearance <= 0.0 {
+                return Err(bad(format!("the {what} puts the {} on the charge (inconsistent contents)", SPHERE_NAMES[sphere])));
+            }
+        }
+        if !sim.outputs().is_finite() {
+            return Err(bad("the state gives non-finite outputs (inconsistent contents)".into()));
+        }
+        Ok(sim)
     }
 }
 
@@ -1037,6 +1062,7 @@ pub fn decode_parameters(bytes: &[u8]) -> Result<(Parameters, usize), ModelError
         solver_max_step: v[37],
         solver_step: v[38],
     };
-    debug_assert_eq!(real_fields(&p), v);
+    // Bits, not values: a NaN parameter (refused later by validation) must not trip this.
+    debug_assert!(real_fields(&p).iter().zip(v.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
     Ok((p, r.position()))
 }
