@@ -74,9 +74,12 @@ def main():
     reports = [check(d) for d in args.dirs]
     for r in reports:
         status = "passed" if not r["problems"] else "FAILED"
-        print(f"{r['model_dir']}: {status} ({r['samples']} samples x {r['signals']} signals; largest relative "
-              f"deviation of fmpy's run from the reference {r['max_rel_deviation_from_ref']:.2e} "
-              f"in {r['max_rel_deviation_signal']}, absolute floor 1e-9)")
+        where = r["max_rel_deviation_signal"]
+        deviation = (f"largest relative deviation of fmpy's run from the reference "
+                     f"{r['max_rel_deviation_from_ref']:.2e} in {where}" if where is not None
+                     else "fmpy's run equals the reference bit for bit")
+        print(f"{r['model_dir']}: {status} ({r['samples']} samples x {r['signals']} signals; {deviation}, "
+              f"absolute floor 1e-9)")
         for p in r["problems"]:
             print(f"  problem: {p}")
     if args.json:
