@@ -96,19 +96,27 @@ pub struct Stepper<const N: usize, M> {
     pub stats: Stats,
 }
 
-/// y + h sum_{j < s} A[s][j] k_j: the argument of stage s (s = 12: the new solution).
+/// sum_j w[j] k_j over the stages that `w` covers, in stage order, skipping zero
+/// weights (most of a tableau is zero): stage arguments, dense-output coefficients.
 #[inline]
-fn stage_state<const N: usize>(y: &[f64; N], h: f64, k: &[[f64; N]; STAGES_EXT], s: usize) -> [f64; N] {
-    // Stage by stage over whole vectors (vectorises; most of A is zero).
+fn weighted_sum<const N: usize>(w: &[f64], k: &[[f64; N]]) -> [f64; N] {
+    // Stage by stage over whole vectors (vectorises).
     let mut acc = [0.0; N];
-    for j in 0..s {
-        let a = A[s][j];
+    for (&a, kj) in w.iter().zip(k) {
         if a != 0.0 {
             for i in 0..N {
-                acc[i] += a * k[j][i];
+                acc[i] += a * kj[i];
             }
         }
     }
+    acc
+}
+
+/// y + h sum_{j < s} row[j] k_j: the argument of stage s of a tableau whose row s of A
+/// is `row` (DOP853's s = 12, DOPRI5's s = 6: the new solution).
+#[inline]
+fn stage_state<const N: usize>(y: &[f64; N], h: f64, row: &[f64], k: &[[f64; N]], s: usize) -> [f64; N] {
+    let acc = weighted_sum(&row[..s], k);
     let mut ys = *y;
     for i in 0..N {
         ys[i] += h * acc[i];
@@ -312,14 +320,14 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn stages<S: System<N, Mode = M>>(&mut self, sys: &S, h: f64, k: &mut [[f64; N]; STAGES_EXT], mode: &M, frozen: bool) -> [f64; N] {
         let t = self.t1;
         for s in 1..STAGES {
-            let ys = stage_state(&self.y1, h, k, s);
+            let ys = stage_state(&self.y1, h, &A[s], k, s);
             let ts = t + C[s] * h;
             let m = if frozen { *mode } else { sys.mode_at(ts, &ys) };
             sys.rhs(ts, &ys, &m, &mut k[s]);
         }
         self.stats.rhs_evaluations += (STAGES - 1) as u64;
         // Row 12 of A holds the weights of the 8th-order solution.
-        stage_state(&self.y1, h, k, 12)
+        stage_state(&self.y1, h, &A[12], k, 12)
     }
 
     fn first_stage<S: System<N, Mode = M>>(&mut self, sys: &S, k0: &mut [f64; N]) {
@@ -336,7 +344,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let t = self.t1;
         let y = self.y1;
         for s in 13..STAGES_EXT {
-            let ys = stage_state(&y, h, k, s);
+            let ys = stage_state(&y, h, &A[s], k, s);
             sys.rhs(t + C[s] * h, &ys, mode, &mut k[s]);
         }
         self.stats.rhs_evaluations += 3;
@@ -347,15 +355,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.cont[2][i] = 2.0 * delta - h * (k[0][i] + k[12][i]);
         }
         for r in 0..4 {
-            let mut acc = [0.0; N];
-            for j in 0..STAGES_EXT {
-                let d = D[r][j];
-                if d != 0.0 {
-                    for i in 0..N {
-                        acc[i] += d * k[j][i];
-                    }
-                }
-            }
+            let acc = weighted_sum(&D[r], k);
             for i in 0..N {
                 self.cont[3 + r][i] = h * acc[i];
             }
@@ -502,19 +502,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         k[0] = k0;
         let mut y_new = y;
         for s in 1..dp5::STAGES {
-            let mut acc = [0.0; N];
-            for j in 0..s {
-                let a = dp5::A[s][j];
-                if a != 0.0 {
-                    for i in 0..N {
-                        acc[i] += a * k[j][i];
-                    }
-                }
-            }
-            let mut ys = y;
-            for i in 0..N {
-                ys[i] += h * acc[i];
-            }
+            let ys = stage_state(&y, h, &dp5::A[s], &k, s);
             // The last stage is f at the new point (row 6 of A holds the weights).
             let ts = if s == dp5::STAGES - 1 { t_new } else { t + dp5::C[s] * h };
             sys.rhs(ts, &ys, &mode, &mut k[s]);
