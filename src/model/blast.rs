@@ -166,21 +166,46 @@ const CHEB_N: usize = 8;
 const KEY_SHIFT: u32 = 52 - 5;
 const SLOTS: usize = 64;
 
+/// What a piece interpolates, in this order: travel time, its derivative d/dr, and
+/// Dewey's four parameters (vs, alpha, beta, a).
+const Q: usize = 6;
+
 #[derive(Debug, Clone, Copy)]
 struct Piece {
     key: u64,
     mid: f64,
     inv_half: f64,
-    coeffs: [f64; CHEB_N],
-    /// Chebyshev coefficients of the derivative (d/dx, x in [-1, 1]).
-    deriv: [f64; CHEB_N],
-    /// Dewey's four parameters at S = r / W^(1/3) (when the piece lies on one side of S0).
-    dewey: [[f64; CHEB_N]; 4],
+    /// poly[j][q]: coefficient of x^j of quantity q, x in [-1, 1] across the piece. The
+    /// Chebyshev interpolants are converted to the monomial basis once, so that all six
+    /// quantities are evaluated by one Horner recurrence (it vectorises); on a piece this
+    /// narrow (2% of its distance) the coefficients fall off fast and the conversion loses
+    /// nothing (see the tests against the exact travel time and the fits).
+    poly: [[f64; Q]; CHEB_N],
+    /// Whether the Dewey columns hold (the piece lies on one side of S0).
     dewey_ok: bool,
 }
 
-const EMPTY_PIECE: Piece =
-    Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, coeffs: [0.0; CHEB_N], deriv: [0.0; CHEB_N], dewey: [[0.0; CHEB_N]; 4], dewey_ok: false };
+impl Piece {
+    /// The first M quantities at x.
+    #[inline]
+    fn eval<const M: usize>(&self, x: f64) -> [f64; M] {
+        let mut acc = [0.0; M];
+        acc.copy_from_slice(&self.poly[CHEB_N - 1][..M]);
+        for j in (0..CHEB_N - 1).rev() {
+            for q in 0..M {
+                acc[q] = acc[q] * x + self.poly[j][q];
+            }
+        }
+        acc
+    }
+
+    #[inline]
+    fn dewey(&self, v: &[f64; Q]) -> Option<DeweyParams> {
+        self.dewey_ok.then_some(DeweyParams { vs: v[2], alpha: v[3], beta: v[4], a: v[5] })
+    }
+}
+
+const EMPTY_PIECE: Piece = Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, poly: [[0.0; Q]; CHEB_N], dewey_ok: false };
 
 /// Arrival time of the front t_a(r) = t_det + integral_0^r dx / c(x) (SPEC 3.4).
 ///
@@ -221,8 +246,8 @@ impl ArrivalTime {
             return (self.at(r), self.front.speed(r), self.dewey(r));
         }
         let (t, dt_dr, dewey) = self.with_piece(r, |p, x| {
-            let d = p.dewey_ok.then(|| DeweyParams { vs: clenshaw(&p.dewey[0], x), alpha: clenshaw(&p.dewey[1], x), beta: clenshaw(&p.dewey[2], x), a: clenshaw(&p.dewey[3], x) });
-            (clenshaw(&p.coeffs, x), clenshaw(&p.deriv, x) * p.inv_half, d)
+            let v = p.eval::<Q>(x);
+            (v[0], v[1], p.dewey(&v))
         });
         (self.t_det + t, 1.0 / dt_dr, dewey.unwrap_or_else(|| DeweyParams::at(r / self.w13)))
     }
@@ -233,9 +258,7 @@ impl ArrivalTime {
     #[inline]
     pub fn dewey(&self, r: f64) -> DeweyParams {
         if r >= 1e-3 && r.is_finite() {
-            let from_piece = self.with_piece(r, |p, x| {
-                p.dewey_ok.then(|| DeweyParams { vs: clenshaw(&p.dewey[0], x), alpha: clenshaw(&p.dewey[1], x), beta: clenshaw(&p.dewey[2], x), a: clenshaw(&p.dewey[3], x) })
-            });
+            let from_piece = self.with_piece(r, |p, x| p.dewey(&p.eval::<Q>(x)));
             if let Some(d) = from_piece {
                 return d;
             }
@@ -265,7 +288,7 @@ impl ArrivalTime {
         if r < 1e-3 || !r.is_finite() {
             return self.front.travel_time_exact(r, &self.rule);
         }
-        self.with_piece(r, |p, x| clenshaw(&p.coeffs, x))
+        self.with_piece(r, |p, x| p.eval::<1>(x)[0])
     }
 
     /// Absolute arrival time t_det + travel time.
@@ -281,7 +304,7 @@ impl ArrivalTime {
         if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
             return (self.at(r), self.front.speed(r));
         }
-        let (t, dt_dr) = self.with_piece(r, |p, x| (clenshaw(&p.coeffs, x), clenshaw(&p.deriv, x) * p.inv_half));
+        let [t, dt_dr] = self.with_piece(r, |p, x| p.eval::<2>(x));
         (self.t_det + t, 1.0 / dt_dr)
     }
 
@@ -318,17 +341,16 @@ impl ArrivalTime {
             let x = mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos();
             *v = t_lo + self.rule.integrate(lo, x, |s| self.front.slowness(s));
         }
-        let coeffs = chebyshev_coefficients(&values);
-        // Derivative series: d_{k-1} = d_{k+1} + 2 k c_k, with d_{n-1} = d_n = 0 and d_0 halved.
-        let mut deriv = [0.0; CHEB_N];
-        for k in (1..CHEB_N).rev() {
-            let next = if k + 1 < CHEB_N { deriv[k + 1] } else { 0.0 };
-            deriv[k - 1] = next + 2.0 * k as f64 * coeffs[k];
+        let inv_half = 1.0 / half;
+        let mut poly = [[0.0; Q]; CHEB_N];
+        let time = monomial(&chebyshev_coefficients(&values));
+        for j in 0..CHEB_N {
+            poly[j][0] = time[j];
+            // d/dr = (1/half) d/dx.
+            poly[j][1] = if j + 1 < CHEB_N { (j + 1) as f64 * time[j + 1] * inv_half } else { 0.0 };
         }
-        deriv[0] *= 0.5;
         let (s_lo, s_hi) = (lo / self.w13, hi / self.w13);
         let dewey_ok = s_lo >= DEWEY_S0 || s_hi <= DEWEY_S0;
-        let mut dewey = [[0.0; CHEB_N]; 4];
         if dewey_ok {
             for (q, fit) in DEWEY_FITS.iter().enumerate() {
                 let mut vals = [0.0; CHEB_N];
@@ -336,10 +358,13 @@ impl ArrivalTime {
                     let x = mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos();
                     *v = dewey_fit(x / self.w13, *fit);
                 }
-                dewey[q] = chebyshev_coefficients(&vals);
+                let m = monomial(&chebyshev_coefficients(&vals));
+                for j in 0..CHEB_N {
+                    poly[j][2 + q] = m[j];
+                }
             }
         }
-        Piece { key, mid, inv_half: 1.0 / half, coeffs, deriv, dewey, dewey_ok }
+        Piece { key, mid, inv_half, poly, dewey_ok }
     }
 }
 
@@ -357,16 +382,28 @@ fn chebyshev_coefficients(values: &[f64; CHEB_N]) -> [f64; CHEB_N] {
     coeffs
 }
 
-#[inline]
-fn clenshaw(c: &[f64; CHEB_N], x: f64) -> f64 {
-    let (mut b1, mut b2) = (0.0, 0.0);
-    let x2 = 2.0 * x;
-    for &ck in c.iter().skip(1).rev() {
-        let b0 = ck + x2 * b1 - b2;
-        b2 = b1;
-        b1 = b0;
+/// Monomial coefficients of sum_k c_k T_k(x) (T_k the Chebyshev polynomials).
+fn monomial(c: &[f64; CHEB_N]) -> [f64; CHEB_N] {
+    let mut out = [0.0; CHEB_N];
+    // T_{k-1}, T_k as monomial coefficients; T_{k+1} = 2x T_k - T_{k-1}.
+    let (mut prev, mut cur) = ([0.0; CHEB_N], [0.0; CHEB_N]);
+    prev[0] = 1.0;
+    cur[1] = 1.0;
+    for (k, &ck) in c.iter().enumerate() {
+        let t = if k == 0 { prev } else { cur };
+        for j in 0..CHEB_N {
+            out[j] += ck * t[j];
+        }
+        if k >= 1 {
+            let mut next = [0.0; CHEB_N];
+            for j in 0..CHEB_N {
+                next[j] = if j > 0 { 2.0 * cur[j - 1] } else { 0.0 } - prev[j];
+            }
+            prev = cur;
+            cur = next;
+        }
     }
-    c[0] + x * b1 - b2
+    out
 }
 
 /// Dewey's air-velocity parameters at a scaled distance (SPEC 3.5).

@@ -296,10 +296,10 @@ impl Model {
     }
 
     /// Bounds on |sum of blast forces| and |blast moment| from (t, y) on, valid while the
-    /// vehicle keeps its distance: when every sphere is engulfed by a planar wave and at
-    /// least three durations past its front (s0 >= 3), each sphere's force magnitude
-    /// 2 kappa/3 e^(-s0) |2 - s0| (to leading order) only decreases, so the sums of the
-    /// present magnitudes bound the future. None where that does not hold.
+    /// vehicle keeps its distance: when every sphere is engulfed by a planar wave, each
+    /// sphere's force magnitude from now on is at most 2 pi R^2 Ps times the largest |I|
+    /// ahead of its present s0 ([`sphere::planar_passed_bound`], exact for fixed kappa),
+    /// so the sums over spheres bound the future. None where that does not hold.
     pub fn decaying_blast_bounds(&self, t: f64, y: &State, mode: &Mode) -> Option<(f64, f64)> {
         let blast = self.blast.as_ref()?;
         if blast.geometry != WaveGeometry::Planar || mode.phase.iter().any(|p| *p != Phase::Passed) {
@@ -310,10 +310,13 @@ impl Model {
         for i in 0..5 {
             let d = (k.pos[i] - blast.charge).norm();
             let b = blast.centre(d);
-            if (t - b.ta) / b.tau < 3.0 {
+            let radius = self.vehicle.radii[i];
+            let s0 = (t - b.ta) / b.tau;
+            let kappa = radius / (b.c * b.tau);
+            if !(s0 >= kappa) {
                 return None;
             }
-            let fi = sphere::planar_force(self.vehicle.radii[i], &b, t, Phase::Passed).abs();
+            let fi = 2.0 * std::f64::consts::PI * radius * radius * b.ps * sphere::planar_passed_bound(s0, kappa);
             f += fi;
             m += fi * self.vehicle.offsets[i].norm();
         }

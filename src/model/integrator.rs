@@ -80,6 +80,13 @@ pub struct Stepper<const N: usize, M> {
     /// Dense-output coefficients F1..F7; valid when `dense_ready`.
     cont: [[f64; N]; 7],
     dense_ready: bool,
+    /// The 13 stages of the last DOP853 step whose dense output is not built yet (its
+    /// three extra evaluations are made only when a state inside the step is asked for:
+    /// [`Stepper::ensure_dense`]); valid when `dense_pending`.
+    k_pending: [[f64; N]; STAGES + 1],
+    /// The step's new solution before projection (what the dense output interpolates to).
+    y_pending: [f64; N],
+    dense_pending: bool,
     /// f(t1, y1) in `mode`, when known (first same as last).
     f1: [f64; N],
     f1_ready: bool,
@@ -147,6 +154,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             h_dense: 0.0,
             cont: [[0.0; N]; 7],
             dense_ready: false,
+            k_pending: [[0.0; N]; STAGES + 1],
+            y_pending: [0.0; N],
+            dense_pending: false,
             f1: [0.0; N],
             f1_ready: false,
             h,
@@ -175,6 +185,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.mode = sys.mode_at(t, &y);
         self.step_mode = self.mode;
         self.dense_ready = false;
+        self.dense_pending = false;
         self.f1_ready = false;
         self.fired_at_t1 = 0;
         self.refresh_events(sys);
@@ -207,6 +218,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             w.f64s(row);
         }
         w.bool(self.dense_ready);
+        w.bool(self.dense_pending);
+        if self.dense_pending {
+            for row in &self.k_pending {
+                w.f64s(row);
+            }
+            w.f64s(&self.y_pending);
+        }
         w.f64s(&self.f1);
         w.bool(self.f1_ready);
         w.f64(self.h);
@@ -242,6 +260,18 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             *row = r.f64_array::<N>()?;
         }
         let dense_ready = r.bool()?;
+        let dense_pending = r.bool()?;
+        let mut k_pending = [[0.0; N]; STAGES + 1];
+        let mut y_pending = [0.0; N];
+        if dense_pending {
+            for row in k_pending.iter_mut() {
+                *row = r.f64_array::<N>()?;
+            }
+            y_pending = r.f64_array::<N>()?;
+        }
+        if dense_ready && dense_pending {
+            return Err("dense output both built and pending".into());
+        }
         let f1 = r.f64_array::<N>()?;
         let f1_ready = r.bool()?;
         let h = r.f64()?;
@@ -258,28 +288,50 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             return Err("integrator times or step out of range".into());
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && g1.iter().all(|g| !g.is_infinite())) {
+        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && g1.iter().all(|g| !g.is_infinite())) {
             return Err("non-finite integrator state".into());
         }
         // The dense output's step h_dense was the step taken; t1 - t0 is that step after
         // rounding t0 + h_dense, so it may exceed h_dense by a few ulps of the time itself
         // (7e-12 relative at t = 30 s with h = 1e-3), not only by a relative 1e-12.
         let rounding = 4.0 * f64::EPSILON * t0.abs().max(t1.abs());
-        if dense_ready && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
+        if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, f1, f1_ready, h, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, f1, f1_ready, h, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })
     }
 
-    /// The state at t in [t0, t1] (t1 itself exactly).
+    /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
+    /// still pending, call [`Stepper::ensure_dense`] first (`needs_dense` says when).
     pub fn state_at(&self, t: f64) -> [f64; N] {
         if t == self.t1 || !self.dense_ready {
-            return self.y1;
+            debug_assert!(t == self.t1 || t == self.t0 || !self.dense_pending, "state_at({t}) inside a step with its dense output pending");
+            return if t == self.t0 && self.dense_pending { self.y0 } else { self.y1 };
         }
         if t == self.t0 {
             return self.y0;
         }
         self.dense(t)
+    }
+
+    /// Whether `state_at` inside the last step needs [`Stepper::ensure_dense`] first.
+    pub fn needs_dense(&self) -> bool {
+        self.dense_pending
+    }
+
+    /// Build the last step's dense output if it is pending (three evaluations, with the
+    /// system the step was taken with).
+    pub fn ensure_dense<S: System<N, Mode = M>>(&mut self, sys: &S) {
+        if !self.dense_pending {
+            return;
+        }
+        let mut k = [[0.0; N]; STAGES_EXT];
+        // k[12] is f at the end of the step (the FSAL value, before projection).
+        k[..STAGES + 1].copy_from_slice(&self.k_pending);
+        let (t, y, h, mode, y_end) = (self.t0, self.y0, self.h_dense, self.step_mode, self.y_pending);
+        self.build_dense(sys, t, &y, h, &y_end, &mut k, &mode);
+        self.dense_pending = false;
+        self.dense_ready = true;
     }
 
     #[inline]
@@ -339,12 +391,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         *k0 = self.f1;
     }
 
-    /// Build the dense output of the step from t with length h and stages k (k[12] = f(t+h, y_new)).
-    fn build_dense<S: System<N, Mode = M>>(&mut self, sys: &S, h: f64, y_new: &[f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: &M) {
-        let t = self.t1;
-        let y = self.y1;
+    /// Build the dense output of the step from (t, y) with length h and stages k
+    /// (k[12] = f(t+h, y_new)).
+    #[allow(clippy::too_many_arguments)]
+    fn build_dense<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: &[f64; N], h: f64, y_new: &[f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: &M) {
         for s in 13..STAGES_EXT {
-            let ys = stage_state(&y, h, &A[s], k, s);
+            let ys = stage_state(y, h, &A[s], k, s);
             sys.rhs(t + C[s] * h, &ys, mode, &mut k[s]);
         }
         self.stats.rhs_evaluations += 3;
@@ -382,7 +434,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if y_new.iter().any(|v| !v.is_finite()) {
             return Err(StepError::NonFinite { t });
         }
-        self.build_dense(sys, h, &y_new, &mut k, &mode);
+        let y_start = self.y1;
+        self.build_dense(sys, t, &y_start, h, &y_new, &mut k, &mode);
         sys.project(&mut y_new);
         self.t0 = t;
         self.y0 = self.y1;
@@ -391,6 +444,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.step_mode = mode;
         self.mode = m_end;
         self.dense_ready = true;
+        self.dense_pending = false;
         self.f1_ready = false;
         self.stats.accepted += 1;
         Ok(())
@@ -549,6 +603,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.t0 = t;
         self.y0 = y;
         self.dense_ready = true;
+        self.dense_pending = false;
         self.step_mode = mode;
         self.fired_at_t1 = 0;
         self.fired_sign = 0;
@@ -598,11 +653,21 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
         let ne = sys.num_events();
         let (g_new, crossing, any) = self.crossings(sys, t_new, &y_new, &mode);
-        self.build_dense(sys, h, &y_new, k, &mode);
         let (y_start, t_start) = (self.y1, t);
+        if any {
+            // The crossings are located on the dense output.
+            self.build_dense(sys, t_start, &y_start, h, &y_new, k, &mode);
+            self.dense_ready = true;
+            self.dense_pending = false;
+        } else {
+            self.k_pending.copy_from_slice(&k[..STAGES + 1]);
+            self.y_pending = y_new;
+            self.h_dense = h;
+            self.dense_ready = false;
+            self.dense_pending = true;
+        }
         self.t0 = t_start;
         self.y0 = y_start;
-        self.dense_ready = true;
         self.step_mode = mode;
         self.fired_at_t1 = 0;
         self.fired_sign = 0;

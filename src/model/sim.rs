@@ -258,6 +258,8 @@ impl Simulation {
             let clamped_old = self.model.vehicle.clamp_thrust(self.thrust);
             let clamped_new = self.model.vehicle.clamp_thrust(thrust);
             if clamped_old != clamped_new {
+                // The last step's dense output belongs to the old thrust.
+                self.ensure_dense();
                 self.restart_pending = true;
             }
             self.thrust = thrust;
@@ -359,6 +361,9 @@ impl Simulation {
             self.check_validity_during_run();
         }
         self.update_peaks(target.min(self.stepper.t1));
+        if target != self.stepper.t1 {
+            self.ensure_dense();
+        }
         self.state = self.stepper.state_at(target);
         if target != self.stepper.t1 {
             normalize_quaternion(&mut self.state);
@@ -366,6 +371,15 @@ impl Simulation {
         self.time = target;
         self.last_good = target;
         Ok(())
+    }
+
+    /// Build the last step's dense output if the integrator left it pending (it does
+    /// until a state inside the step is needed).
+    fn ensure_dense(&mut self) {
+        if self.stepper.needs_dense() {
+            let sys = Flight { model: &self.model, thrust: self.model.vehicle.clamp_thrust(self.thrust) };
+            self.stepper.ensure_dense(&sys);
+        }
     }
 
     /// The mode that governs the loads at the current time.
@@ -425,6 +439,7 @@ impl Simulation {
             }
         }
         scan.quiet = false;
+        self.ensure_dense();
         let eval = |t: f64| -> (f64, f64) {
             let y = self.stepper.state_at(t);
             self.blast_magnitudes(t, &y, &mode)
@@ -476,6 +491,7 @@ impl Simulation {
         }
         self.scan_step();
         if !self.scan.quiet {
+            self.ensure_dense();
             let mode = self.stepper.step_mode;
             let yb = self.stepper.state_at(b);
             let (mut f, mut m) = match self.scan.end {
@@ -746,7 +762,7 @@ const STATE_MAGIC: &[u8; 8] = b"QBLSTATE";
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
 }
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 
 fn encode_mode(m: &Mode, w: &mut Writer) {
     for p in m.phase {

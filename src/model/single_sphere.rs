@@ -120,6 +120,7 @@ pub fn displacement(case: &SphereCase, times: &[f64], rtol: f64) -> Vec<f64> {
                 break;
             }
         }
+        st.ensure_dense(&sys);
         out.push(st.state_at(t)[0]);
     }
     out.truncate(times.len());

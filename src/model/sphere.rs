@@ -143,6 +143,27 @@ pub fn planar_integral(s0: f64, kappa: f64, phase: Phase) -> f64 {
     }
 }
 
+/// The largest |I| the engulfed sphere sees from s0 on (planar wave, fixed kappa):
+/// max over s >= s0 of |planar_integral(s, kappa, Passed)|.
+///
+/// In the passed phase I(s) = 2 e^(-s) (alpha + A s) with A = (sinh k - k cosh k) / k^2 < 0
+/// and alpha = A + sinh k > 0. Its magnitude falls until the zero s_z = -alpha / A
+/// (about 2), rises to the local maximum at s* = s_z + 1 (about 3), where
+/// |I| = 2 |A| e^(-s*), and falls for ever after. So the bound is |I(s0)| or, before s*,
+/// the larger of |I(s0)| and |I(s*)|.
+#[inline]
+pub fn planar_passed_bound(s0: f64, kappa: f64) -> f64 {
+    let a = sinh_minus_kcosh_over_k2(kappa);
+    let alpha = a + sinh(kappa);
+    let now = (2.0 * (-s0).exp() * (alpha + a * s0)).abs();
+    let s_star = 1.0 - alpha / a;
+    if s0 >= s_star {
+        now
+    } else {
+        now.max(2.0 * a.abs() * (-s_star).exp())
+    }
+}
+
 /// What the planar force needs of the blast at the sphere's centre.
 #[derive(Debug, Clone, Copy)]
 pub struct CentreBlast {
@@ -244,6 +265,19 @@ mod tests {
                 max_diff = max_diff.max((exact - quad).abs());
             }
             assert!(max_diff <= 1e-9 * max_f, "kappa {kappa}: diff {max_diff:e} of max {max_f:e}");
+        }
+    }
+
+    #[test]
+    fn passed_bound_is_the_maximum_ahead() {
+        // Against a fine scan of the closed form over [s0, s0 + 40].
+        for &kappa in &[1e-4, 0.01, 0.13, 0.45, 0.6, 2.0] {
+            for i in 0..60 {
+                let s0 = kappa + 0.1 * i as f64;
+                let scan = (0..=40_000).map(|j| planar_integral(s0 + 1e-3 * j as f64, kappa, Phase::Passed).abs()).fold(0.0, f64::max);
+                let bound = planar_passed_bound(s0, kappa);
+                assert!(bound >= scan * (1.0 - 1e-12) && bound <= scan * (1.0 + 1e-6), "kappa {kappa}, s0 {s0}: bound {bound:e}, scan {scan:e}");
+            }
         }
     }
 
