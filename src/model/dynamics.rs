@@ -131,6 +131,24 @@ pub struct Kinematics {
     pub rot: Matrix3<f64>,
     pub pos: [Vector3<f64>; 5],
     pub vel: [Vector3<f64>; 5],
+    /// R_BI r_i: the sphere offsets in inertial axes (zero for the body).
+    pub arm: [Vector3<f64>; 5],
+}
+
+/// R_BI of the state's quaternion, normalised on the fly: the rotation of q / |q|,
+/// written with 2 / |q|^2 so that no square root is taken.
+#[inline]
+pub fn rotation(y: &State) -> Matrix3<f64> {
+    let (w, x, yq, z) = (y[6], y[7], y[8], y[9]);
+    let s = 2.0 / (w * w + x * x + yq * yq + z * z);
+    let (xx, yy, zz) = (s * x * x, s * yq * yq, s * z * z);
+    let (xy, xz, yz) = (s * x * yq, s * x * z, s * yq * z);
+    let (wx, wy, wz) = (s * w * x, s * w * yq, s * w * z);
+    Matrix3::new(
+        1.0 - yy - zz, xy - wz, xz + wy,
+        xy + wz, 1.0 - xx - zz, yz - wx,
+        xz - wy, yz + wx, 1.0 - xx - yy,
+    )
 }
 
 #[inline]
@@ -156,20 +174,22 @@ impl Model {
 
     #[inline]
     pub fn kinematics(&self, y: &State) -> Kinematics {
-        let rot = *quaternion(y).to_rotation_matrix().matrix();
+        let rot = rotation(y);
         let x = Vector3::new(y[0], y[1], y[2]);
         let v = Vector3::new(y[3], y[4], y[5]);
         let w = Vector3::new(y[10], y[11], y[12]);
         let mut pos = [x; 5];
         let mut vel = [v; 5];
+        let mut arm = [Vector3::zeros(); 5];
         // R (w x r) = (R w) x (R r): one rotation per sphere instead of two.
         let rw = rot * w;
         for i in 1..5 {
             let rr = rot * self.vehicle.offsets[i];
+            arm[i] = rr;
             pos[i] = x + rr;
             vel[i] = v + rw.cross(&rr);
         }
-        Kinematics { rot, pos, vel }
+        Kinematics { rot, pos, vel, arm }
     }
 
     /// The phases and wind flags that hold at (t, y), from the event functions.
@@ -222,16 +242,20 @@ impl Model {
                 d_sphere[i] = -self.drag[i] * v_rel.norm() * v_rel;
             }
         }
-        let rt = k.rot.transpose();
+        // r_i x (R^T F_i) = R^T ((R r_i) x F_i): the moments summed in inertial axes,
+        // then turned into body axes once.
+        let (mut mb, mut md) = (Vector3::zeros(), Vector3::zeros());
         for i in 0..5 {
             out.blast_force += f_sphere[i];
             out.drag_force += d_sphere[i];
             if i > 0 {
-                let r = self.vehicle.offsets[i];
-                out.blast_moment += r.cross(&(rt * f_sphere[i]));
-                out.drag_moment += r.cross(&(rt * d_sphere[i]));
+                mb += k.arm[i].cross(&f_sphere[i]);
+                md += k.arm[i].cross(&d_sphere[i]);
             }
         }
+        let rt = k.rot.transpose();
+        out.blast_moment = rt * mb;
+        out.drag_moment = rt * md;
         let _ = y;
         out
     }
@@ -331,7 +355,7 @@ impl Model {
         let (pos, vel) = if i == 0 {
             (x, Vector3::new(y[3], y[4], y[5]))
         } else {
-            let rot = *quaternion(y).to_rotation_matrix().matrix();
+            let rot = rotation(y);
             let r = self.vehicle.offsets[i];
             let w = Vector3::new(y[10], y[11], y[12]);
             (x + rot * r, Vector3::new(y[3], y[4], y[5]) + rot * w.cross(&r))
@@ -437,6 +461,17 @@ mod tests {
         let n = UnitQuaternion::from_euler_angles(0.1, -0.2, 0.3);
         let s = if n.w < 0.0 { -1.0 } else { 1.0 };
         assert!((q[0] - s * n.w).abs() < 1e-15 && (q[1] - s * n.i).abs() < 1e-15);
+    }
+
+    #[test]
+    fn rotation_is_that_of_the_normalised_quaternion() {
+        let mut y = [0.0; N];
+        for (w, x, yq, z) in [(1.0, 0.0, 0.0, 0.0), (0.9, -0.3, 0.2, 0.1), (-0.2, 0.5, -0.7, 0.4), (1.001, 0.002, -0.003, 0.0005)] {
+            y[6..10].copy_from_slice(&[w, x, yq, z]);
+            let r = rotation(&y);
+            let n = *quaternion(&y).to_rotation_matrix().matrix();
+            assert!((r - n).abs().max() < 2e-15, "{r} vs {n}");
+        }
     }
 
     #[test]
