@@ -218,7 +218,7 @@ impl Model {
             for i in 0..5 {
                 let rel = k.pos[i] - blast.charge;
                 let d = rel.norm();
-                let e = rel / d;
+                let e = rel * (1.0 / d);
                 let radius = self.vehicle.radii[i];
                 let need_centre = mode.phase[i] != Phase::Ahead || mode.wind[i];
                 if !need_centre {
@@ -311,7 +311,7 @@ impl Model {
             if blast.wind_model != WindModel::None {
                 g[4 * i + 1] = t - b.ta;
                 if mode.wind[i] && self.drag[i] > 0.0 {
-                    let e = rel / d;
+                    let e = rel * (1.0 / d);
                     let w = blast.wind_speed(d, b.ta, t);
                     g[4 * i + 3] = k.vel[i].dot(&e) - w;
                 }
