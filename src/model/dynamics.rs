@@ -210,7 +210,17 @@ impl Model {
     /// Loads at (t, y) in `mode`. `blast_only` skips drag (for the peak search).
     #[inline]
     pub fn loads(&self, t: f64, y: &State, mode: &Mode, k: &Kinematics, blast_only: bool) -> Loads {
+        self.loads_and_events(t, y, mode, k, blast_only, None)
+    }
+
+    /// [`Model::loads`], and with `events` the event functions at the same point from the
+    /// same per-sphere quantities (what [`Model::events`] computes, value for value).
+    #[inline]
+    fn loads_and_events(&self, t: f64, y: &State, mode: &Mode, k: &Kinematics, blast_only: bool, mut events: Option<&mut [f64; NE]>) -> Loads {
         let mut out = Loads::default();
+        if let Some(g) = events.as_deref_mut() {
+            g.fill(f64::NAN);
+        }
         let mut f_sphere = [Vector3::zeros(); 5];
         let mut d_sphere = [Vector3::zeros(); 5];
         let mut wind = [Vector3::zeros(); 5];
@@ -221,11 +231,26 @@ impl Model {
                 let e = rel * (1.0 / d);
                 let radius = self.vehicle.radii[i];
                 let need_centre = mode.phase[i] != Phase::Ahead || mode.wind[i];
-                if !need_centre {
+                if !need_centre && events.is_none() {
                     continue;
                 }
                 let with_wind = mode.wind[i] && !blast_only;
                 let (b, w) = if with_wind { blast.centre_and_wind(d, t) } else { (blast.centre(d), 0.0) };
+                if let Some(g) = events.as_deref_mut() {
+                    let (t_in, t_out) = blast.front_window(d, radius, &b);
+                    g[4 * i] = t - t_in;
+                    g[4 * i + 2] = t - t_out;
+                    if blast.wind_model != WindModel::None {
+                        g[4 * i + 1] = t - b.ta;
+                        if mode.wind[i] && self.drag[i] > 0.0 {
+                            // with_wind holds (no events in a blast-only evaluation).
+                            g[4 * i + 3] = k.vel[i].dot(&e) - w;
+                        }
+                    }
+                }
+                if !need_centre {
+                    continue;
+                }
                 let f = match blast.geometry {
                     WaveGeometry::Planar => sphere::planar_force(radius, &b, t, mode.phase[i]),
                     WaveGeometry::Spherical => sphere::spherical_force(d, radius, t, mode.phase[i], &blast.law, &blast.arrival, &blast.rule),
@@ -263,8 +288,16 @@ impl Model {
     /// Right-hand side. Returns the loads it used.
     #[inline]
     pub fn rhs(&self, t: f64, y: &State, thrust: &[f64; 4], mode: &Mode, dy: &mut State) -> Loads {
+        self.rhs_and_events(t, y, thrust, mode, dy, None)
+    }
+
+    /// [`Model::rhs`], and with `events` the event functions at the same point
+    /// ([`Model::events`]'s values), from one pass over the spheres: what the integrator
+    /// evaluates at the end of every step.
+    #[inline]
+    pub fn rhs_and_events(&self, t: f64, y: &State, thrust: &[f64; 4], mode: &Mode, dy: &mut State, events: Option<&mut [f64; NE]>) -> Loads {
         let k = self.kinematics(y);
-        let loads = self.loads(t, y, mode, &k, false);
+        let loads = self.loads_and_events(t, y, mode, &k, false, events);
         let (thrust_f, thrust_m) = self.vehicle.thrust_load(thrust);
         let m = self.vehicle.mass;
         let mut f = loads.blast_force + loads.drag_force + k.rot * thrust_f;
@@ -471,6 +504,33 @@ mod tests {
             let r = rotation(&y);
             let n = *quaternion(&y).to_rotation_matrix().matrix();
             assert!((r - n).abs().max() < 2e-15, "{r} vs {n}");
+        }
+    }
+
+    #[test]
+    fn fused_events_equal_the_event_functions() {
+        // The integrator takes the end-of-step event values from rhs_and_events: they
+        // must be the values events() gives, bit for bit, in every phase and wind mode.
+        for p in [Parameters::default(), Parameters { wind_model: WindModel::Dewey, ..Parameters::default() }, Parameters { wave_geometry: WaveGeometry::Spherical, ..Parameters::default() }] {
+            let m = Model::new(&p);
+            let mut y = initial_state(&p);
+            y[3] = 0.7;
+            y[5] = -0.4;
+            y[10] = 3.0;
+            y[12] = -1.5;
+            for j in 0..400 {
+                let t = 4.5e-3 + 1e-5 * j as f64 + if j > 300 { 0.03 } else { 0.0 };
+                let q = quaternion_from_euler(0.01 * j as f64, -0.005 * j as f64, 0.3);
+                y[6..10].copy_from_slice(&q);
+                let mode = m.mode_at(t, &y);
+                let (mut g1, mut g2) = ([0.0; NE], [0.0; NE]);
+                let (mut d1, mut d2) = ([0.0; N], [0.0; N]);
+                m.events(t, &y, &mode, &mut g1);
+                m.rhs_and_events(t, &y, &[4.9, 5.0, 5.1, 4.8], &mode, &mut d2, Some(&mut g2));
+                m.rhs(t, &y, &[4.9, 5.0, 5.1, 4.8], &mode, &mut d1);
+                assert_eq!(g1.map(f64::to_bits), g2.map(f64::to_bits), "t = {t}, mode {mode:?}");
+                assert_eq!(d1.map(f64::to_bits), d2.map(f64::to_bits), "t = {t}");
+            }
         }
     }
 

@@ -24,6 +24,12 @@ pub trait System<const N: usize> {
     fn mode_at(&self, t: f64, y: &[f64; N]) -> Self::Mode;
     /// Event function values (NaN where inactive); at most MAX_EVENTS.
     fn events(&self, t: f64, y: &[f64; N], mode: &Self::Mode, g: &mut [f64]);
+    /// The right-hand side and the event functions at the same point (the end of a
+    /// step), for systems where one pass can serve both.
+    fn rhs_and_events(&self, t: f64, y: &[f64; N], mode: &Self::Mode, dy: &mut [f64; N], g: &mut [f64]) {
+        self.rhs(t, y, mode, dy);
+        self.events(t, y, mode, g);
+    }
     fn num_events(&self) -> usize;
     /// One event function (the root finder calls this many times).
     fn event(&self, index: usize, t: f64, y: &[f64; N], mode: &Self::Mode) -> f64 {
@@ -530,11 +536,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             // Accepted.
             let t_new = if lands { t_limit } else { t + h };
-            sys.rhs(t_new, &y_new, &mode, &mut k[12]);
+            let mut g_new = [f64::NAN; MAX_EVENTS];
+            sys.rhs_and_events(t_new, &y_new, &mode, &mut k[12], &mut g_new[..sys.num_events()]);
             self.stats.rhs_evaluations += 1;
             self.stats.accepted += 1;
             self.h = h * fac;
-            self.finish_step(sys, t, t_new, h, y_new, &mut k, mode);
+            self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode);
             return Ok(());
         }
     }
@@ -555,13 +562,16 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let mut k = [[0.0; N]; dp5::STAGES];
         k[0] = k0;
         let mut y_new = y;
+        let mut g_new = [f64::NAN; MAX_EVENTS];
         for s in 1..dp5::STAGES {
             let ys = stage_state(&y, h, &dp5::A[s], &k, s);
-            // The last stage is f at the new point (row 6 of A holds the weights).
-            let ts = if s == dp5::STAGES - 1 { t_new } else { t + dp5::C[s] * h };
-            sys.rhs(ts, &ys, &mode, &mut k[s]);
+            // The last stage is f at the new point (row 6 of A holds the weights), with
+            // the event functions there.
             if s == dp5::STAGES - 1 {
+                sys.rhs_and_events(t_new, &ys, &mode, &mut k[s], &mut g_new[..sys.num_events()]);
                 y_new = ys;
+            } else {
+                sys.rhs(t + dp5::C[s] * h, &ys, &mode, &mut k[s]);
             }
         }
         self.stats.rhs_evaluations += (dp5::STAGES - 1) as u64;
@@ -579,7 +589,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if err.is_nan() || err > 1.0 || y_new.iter().any(|v| !v.is_finite()) {
             return false;
         }
-        let (g_new, _, any) = self.crossings(sys, t_new, &y_new, &mode);
+        let (_, any) = self.crossings(sys, &g_new);
         if any {
             return false;
         }
@@ -619,11 +629,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         true
     }
 
-    /// Event values at (t_new, y_new) and which events change sign over [t1, t_new].
-    fn crossings<S: System<N, Mode = M>>(&self, sys: &S, t_new: f64, y_new: &[f64; N], mode: &M) -> ([f64; MAX_EVENTS], [bool; MAX_EVENTS], bool) {
+    /// Which events change sign over [t1, t_new], given their values g_new at t_new.
+    fn crossings<S: System<N, Mode = M>>(&self, sys: &S, g_new: &[f64; MAX_EVENTS]) -> ([bool; MAX_EVENTS], bool) {
         let ne = sys.num_events();
-        let mut g_new = [f64::NAN; MAX_EVENTS];
-        sys.events(t_new, y_new, mode, &mut g_new[..ne]);
         let mut crossing = [false; MAX_EVENTS];
         let mut any = false;
         for i in 0..ne {
@@ -646,13 +654,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 any = true;
             }
         }
-        (g_new, crossing, any)
+        (crossing, any)
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
+    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], g_new: [f64; MAX_EVENTS], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
         let ne = sys.num_events();
-        let (g_new, crossing, any) = self.crossings(sys, t_new, &y_new, &mode);
+        let (crossing, any) = self.crossings(sys, &g_new);
         let (y_start, t_start) = (self.y1, t);
         if any {
             // The crossings are located on the dense output.

@@ -114,6 +114,12 @@ impl System<N> for Flight<'_> {
         self.model.events(t, y, mode, &mut a);
         g.copy_from_slice(&a[..g.len()]);
     }
+    #[inline]
+    fn rhs_and_events(&self, t: f64, y: &State, mode: &Mode, dy: &mut State, g: &mut [f64]) {
+        let mut a = [f64::NAN; NE];
+        self.model.rhs_and_events(t, y, &self.thrust, mode, dy, Some(&mut a));
+        g.copy_from_slice(&a[..g.len()]);
+    }
     fn event(&self, index: usize, t: f64, y: &State, mode: &Mode) -> f64 {
         self.model.event(index, t, y, mode)
     }
@@ -563,7 +569,8 @@ impl Simulation {
                     DEWEY_RANGE.0, DEWEY_RANGE.1
                 ));
             }
-            let mach = DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed;
+            // (Dewey's fits cost a logarithm and four exponentials: only until it warned.)
+            let mach = if self.warned & WARN_MACH == 0 { DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed } else { 0.0 };
             if mach >= 1.0 {
                 self.warn(WARN_MACH, || format!(
                     "validity: the peak blast wind at S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is Mach {mach:.3}; a constant drag coefficient needs subsonic wind (Mach < 1)"
