@@ -554,7 +554,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// Why: with the default max_step (1e-3 s, SPEC 6) most steps of a run are limited by
     /// max_step, not by the error: before the front arrives and long after the pulse,
     /// where DOP853's error estimate is 1e-3..1e-20 of the tolerance. There DOPRI5 at
-    /// the same step meets the same tolerance with 6 evaluations instead of 15.
+    /// the same step meets the same tolerance with 6 evaluations instead of 12 (15 when
+    /// DOP853's dense output is needed).
     #[allow(clippy::too_many_arguments)]
     fn try_low_order<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> bool {
         let t = self.t1;
