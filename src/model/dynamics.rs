@@ -370,7 +370,8 @@ impl Model {
             let radius = self.vehicle.radii[i];
             let s0 = (t - b.ta) / b.tau;
             let kappa = radius / (b.c * b.tau);
-            if !(s0 >= kappa) {
+            // Not yet past the sphere (or NaN): no bound.
+            if s0.is_nan() || kappa.is_nan() || s0 < kappa {
                 return None;
             }
             let fi = 2.0 * std::f64::consts::PI * radius * radius * b.ps * sphere::planar_passed_bound(s0, kappa);
