@@ -475,9 +475,23 @@ impl Simulation {
                 let lo = i.saturating_sub(1);
                 let hi = (i + 1).min(SAMPLES);
                 let (l, c, r) = (pick(fs[lo]), pick(fs[i]), pick(fs[hi]));
-                // A sample at least as large as its neighbours brackets a maximum (at an end
-                // sample the maximum may lie just inside).
-                if c >= l && c >= r && c > 0.0 && c >= 0.5 * running[which] {
+                // A sample at least as large as its neighbours brackets a maximum. At an end
+                // sample the maximum may lie just inside, or be the end itself: searched
+                // only where the parabola through the three samples at that end peaks
+                // inside the end interval (within a step the loads are smooth on the scale
+                // of the sample spacing, or the step's error control would have cut it).
+                let end_inside = || {
+                    let (x0, x1, x2) = if i == 0 { (0, 1, 2) } else { (SAMPLES - 2, SAMPLES - 1, SAMPLES) };
+                    let (f0, f1, f2) = (pick(fs[x0]), pick(fs[x1]), pick(fs[x2]));
+                    let curvature = f0 - 2.0 * f1 + f2;
+                    // Vertex at x1 + offset sample spacings.
+                    let offset = -0.5 * (f2 - f0) / curvature;
+                    let (lo_x, hi_x) = if i == 0 { (-1.0, 0.0) } else { (0.0, 1.0) };
+                    // (Convex or linear: the end interval's maximum is one of its ends.)
+                    curvature.is_nan() || (curvature < 0.0 && offset > lo_x && offset < hi_x)
+                };
+                let interior = i > 0 && i < SAMPLES;
+                if c >= l && c >= r && c > 0.0 && c >= 0.5 * running[which] && (interior || end_inside()) {
                     let (t, v) = brent_max(|t| pick(eval(t)), ts[lo], ts[hi]);
                     let list = if which == 0 { &mut scan.force } else { &mut scan.moment };
                     list[i] = (t, v);
