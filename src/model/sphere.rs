@@ -90,7 +90,11 @@ fn sinh(k: f64) -> f64 {
         }
         c
     };
-    if k.abs() < 0.5 {
+    // Below 1/8 (every sphere of the default vehicle) the terms past k^11/11! are below
+    // 1e-21 relative.
+    if k.abs() < 0.125 {
+        k * horner(&C[..6], k * k)
+    } else if k.abs() < 0.5 {
         k * horner(&C, k * k)
     } else {
         k.sinh()
@@ -105,7 +109,10 @@ fn horner(c: &[f64], x: f64) -> f64 {
 /// (sinh k - k cosh k) / k^2, by its series for small k (no cancellation).
 #[inline]
 fn sinh_minus_kcosh_over_k2(k: f64) -> f64 {
-    if k < 0.5 {
+    // Below 1/8 the terms past n = 6 are below 1e-21 relative.
+    if k < 0.125 {
+        k * horner(&SINH_SERIES[..6], k * k)
+    } else if k < 0.5 {
         k * horner(&SINH_SERIES, k * k)
     } else {
         (k.sinh() - k * k.cosh()) / (k * k)
@@ -115,7 +122,10 @@ fn sinh_minus_kcosh_over_k2(k: f64) -> f64 {
 /// 1 - (1 + L) e^(-L), the lower incomplete gamma function gamma(2, L), by series for small L.
 #[inline]
 fn gamma2(l: f64) -> f64 {
-    if l.abs() < 0.5 {
+    // Below 1/4 the terms past L^15 are below 1e-20 relative.
+    if l.abs() < 0.25 {
+        l * l * horner(&GAMMA2_SERIES[..14], l)
+    } else if l.abs() < 0.5 {
         l * l * horner(&GAMMA2_SERIES, l)
     } else {
         1.0 - (1.0 + l) * (-l).exp()
@@ -304,6 +314,15 @@ mod tests {
         for l in [0.49, -0.3, 0.2] {
             let direct = 1.0 - (1.0 + l) * f64::exp(-l);
             assert!((gamma2(l) - direct).abs() < 1e-15);
+        }
+        // The shortened series below 1/8 (1/4 for gamma2) against the full ones.
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        for k in [0.124_999, 0.1, 0.03, 1e-3] {
+            assert!(rel(sinh_minus_kcosh_over_k2(k), k * horner(&SINH_SERIES, k * k)) <= 2.5e-16, "{k}");
+            assert!(rel(sinh(k), f64::sinh(k)) <= 2.5e-16, "{k}");
+        }
+        for l in [0.249_999, -0.249_999, 0.1, -0.05, 1e-3] {
+            assert!(rel(gamma2(l), l * l * horner(&GAMMA2_SERIES, l)) <= 2.5e-16, "{l}");
         }
     }
 
