@@ -707,8 +707,21 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             let mut side = 0i8;
             for _ in 0..100 {
-                let m = (a * fb - b * fa) / (fb - fa);
-                let m = if m > a && m < b { m } else { 0.5 * (a + b) };
+                let secant = (a * fb - b * fa) / (fb - fa);
+                // At least the final width from either end: the event functions are nearly
+                // linear in t, so the secant often lands on the root, and the next one on
+                // that end again; the probe just inside it then closes the bracket (instead
+                // of bisecting the rest of the step down to a few ulps).
+                let width = 4.0 * f64::EPSILON * b.abs().max(1e-3);
+                let m = if !secant.is_finite() {
+                    0.5 * (a + b)
+                } else if b - a > 2.0 * width {
+                    secant.clamp(a + width, b - width)
+                } else if secant > a && secant < b {
+                    secant
+                } else {
+                    0.5 * (a + b)
+                };
                 let ym = self.dense(m);
                 let fm = sys.event(i, m, &ym, &mode);
                 if !fm.is_finite() {
