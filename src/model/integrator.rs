@@ -611,10 +611,21 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.cont[6][i] = 0.0;
         }
         self.h_dense = h;
-        self.t0 = t;
-        self.y0 = y;
         self.dense_ready = true;
         self.dense_pending = false;
+        self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new);
+        self.stats.accepted += 1;
+        self.stats.low_order_steps += 1;
+        true
+    }
+
+    /// Make [t, t_new] the last step when it ends without an event: its start, its mode,
+    /// the projected new state with the derivative and event values there (first same
+    /// as last). The dense output is the caller's.
+    #[allow(clippy::too_many_arguments)]
+    fn commit_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: [f64; N], t_new: f64, y_new: [f64; N], mode: M, f_new: [f64; N], g_new: [f64; MAX_EVENTS]) {
+        self.t0 = t;
+        self.y0 = y;
         self.step_mode = mode;
         self.fired_at_t1 = 0;
         self.fired_sign = 0;
@@ -622,12 +633,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let mut y1 = y_new;
         sys.project(&mut y1);
         self.y1 = y1;
-        self.f1 = k[last];
+        // After projection the FSAL value is still f at the unprojected point; the
+        // difference is at round-off level and is deterministic.
+        self.f1 = f_new;
         self.f1_ready = true;
         self.g1 = g_new;
-        self.stats.accepted += 1;
-        self.stats.low_order_steps += 1;
-        true
     }
 
     /// Which events change sign over [t1, t_new], given their values g_new at t_new.
@@ -675,23 +685,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.dense_ready = false;
             self.dense_pending = true;
         }
+        if !any {
+            self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new);
+            return;
+        }
         self.t0 = t_start;
         self.y0 = y_start;
         self.step_mode = mode;
         self.fired_at_t1 = 0;
         self.fired_sign = 0;
-        if !any {
-            self.t1 = t_new;
-            let mut y1 = y_new;
-            sys.project(&mut y1);
-            self.y1 = y1;
-            self.f1 = k[12];
-            self.f1_ready = true;
-            self.g1 = g_new;
-            // After projection the FSAL value is still f at the unprojected point; the
-            // difference is at round-off level and is deterministic.
-            return;
-        }
         // Locate every crossing on the dense output; cut at the earliest.
         let mut t_event = t_new;
         let mut roots = [f64::NAN; MAX_EVENTS];
