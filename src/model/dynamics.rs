@@ -237,16 +237,8 @@ impl Model {
                 let with_wind = mode.wind[i] && !blast_only;
                 let (b, w) = if with_wind { blast.centre_and_wind(d, t) } else { (blast.centre(d), 0.0) };
                 if let Some(g) = events.as_deref_mut() {
-                    let (t_in, t_out) = blast.front_window(d, radius, &b);
-                    g[4 * i] = t - t_in;
-                    g[4 * i + 2] = t - t_out;
-                    if blast.wind_model != WindModel::None {
-                        g[4 * i + 1] = t - b.ta;
-                        if mode.wind[i] && self.drag[i] > 0.0 {
-                            // with_wind holds (no events in a blast-only evaluation).
-                            g[4 * i + 3] = k.vel[i].dot(&e) - w;
-                        }
-                    }
+                    // with_wind holds where the wind blows (no events in a blast-only evaluation).
+                    self.sphere_events(blast, i, t, d, &b, mode.wind[i], g, || k.vel[i].dot(&e) - w);
                 }
                 if !need_centre {
                     continue;
@@ -338,16 +330,22 @@ impl Model {
             let rel = k.pos[i] - blast.charge;
             let d = rel.norm();
             let b = blast.centre(d);
-            let (t_in, t_out) = blast.front_window(d, self.vehicle.radii[i], &b);
-            g[4 * i] = t - t_in;
-            g[4 * i + 2] = t - t_out;
-            if blast.wind_model != WindModel::None {
-                g[4 * i + 1] = t - b.ta;
-                if mode.wind[i] && self.drag[i] > 0.0 {
-                    let e = rel * (1.0 / d);
-                    let w = blast.wind_speed(d, b.ta, t);
-                    g[4 * i + 3] = k.vel[i].dot(&e) - w;
-                }
+            self.sphere_events(blast, i, t, d, &b, mode.wind[i], g, || k.vel[i].dot(&(rel * (1.0 / d))) - blast.wind_speed(d, b.ta, t));
+        }
+    }
+
+    /// Sphere i's four event functions from its centre's blast quantities;
+    /// `relative_air_speed` gives (v - w) . e, asked for only while the wind blows.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn sphere_events(&self, blast: &Blast, i: usize, t: f64, d: f64, b: &CentreBlast, wind_on: bool, g: &mut [f64; NE], relative_air_speed: impl FnOnce() -> f64) {
+        let (t_in, t_out) = blast.front_window(d, self.vehicle.radii[i], b);
+        g[4 * i] = t - t_in;
+        g[4 * i + 2] = t - t_out;
+        if blast.wind_model != WindModel::None {
+            g[4 * i + 1] = t - b.ta;
+            if wind_on && self.drag[i] > 0.0 {
+                g[4 * i + 3] = relative_air_speed();
             }
         }
     }
