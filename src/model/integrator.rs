@@ -523,14 +523,17 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 }
                 continue;
             }
-            let mut fac = 0.9 * err.powf(-1.0 / 8.0);
-            fac = fac.clamp(1.0 / 3.0, 6.0);
+            let fac = 0.9 * err.powf(-1.0 / 8.0);
             if err > 1.0 {
+                // A rejected step shrinks by up to 10x (Hairer's DOP853 allows 3x): the
+                // first step across a front arrival has errors of 1e8 that would take
+                // four rejections at 3x each.
                 self.stats.rejected += 1;
-                self.h = h * fac.min(1.0);
+                self.h = h * fac.clamp(0.1, 1.0);
                 rejected_before = true;
                 continue;
             }
+            let mut fac = fac.clamp(1.0 / 3.0, 6.0);
             if rejected_before {
                 fac = fac.min(1.0);
             }
