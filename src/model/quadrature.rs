@@ -59,10 +59,20 @@ pub struct Rule {
     pub w: Vec<f64>,
 }
 
+/// Rules computed so far (n < 64), process-wide: every simulation builds the same few,
+/// and the Newton iterations cost more than a short run's first steps.
+static RULES: [std::sync::OnceLock<Rule>; 64] = [const { std::sync::OnceLock::new() }; 64];
+
 impl Rule {
     pub fn new(n: usize) -> Rule {
-        let (x, w) = gauss_legendre(n);
-        Rule { x, w }
+        let compute = || {
+            let (x, w) = gauss_legendre(n);
+            Rule { x, w }
+        };
+        match RULES.get(n) {
+            Some(cell) => cell.get_or_init(compute).clone(),
+            None => compute(),
+        }
     }
 
     /// Integral of f over [a, b].
