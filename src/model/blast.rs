@@ -63,6 +63,15 @@ impl PeakLaw {
         }
     }
 
+    /// (Ps in Pa, 1 / tau in 1/s) at distance d, given inv_d = 1 / d.
+    #[inline]
+    pub fn at_inverse(&self, d: f64, inv_d: f64) -> (f64, f64) {
+        match *self {
+            PeakLaw::Sadovskiy { c1, c2, c3, c_tau } => (((c3 * inv_d + c2) * inv_d + c1) * inv_d, 1.0 / (c_tau * d.sqrt())),
+            PeakLaw::Constant { ps, tau } => (ps, 1.0 / tau),
+        }
+    }
+
     /// Derivatives (dPs/dd, dtau/dd), used by the spherical-wave front location.
     #[inline]
     pub fn derivative(&self, d: f64) -> (f64, f64) {
@@ -189,14 +198,20 @@ impl Piece {
     /// The first M quantities at x.
     #[inline]
     fn eval<const M: usize>(&self, x: f64) -> [f64; M] {
-        let mut acc = [0.0; M];
-        acc.copy_from_slice(&self.poly[CHEB_N - 1][..M]);
-        for j in (0..CHEB_N - 1).rev() {
-            for q in 0..M {
-                acc[q] = acc[q] * x + self.poly[j][q];
-            }
+        // Estrin's scheme for the degree-7 polynomials: three levels of products instead
+        // of Horner's seven dependent steps (this sits on the critical path of every
+        // sphere's loads).
+        let c = &self.poly;
+        let (x2, x4) = (x * x, (x * x) * (x * x));
+        let mut out = [0.0; M];
+        for q in 0..M {
+            let p01 = c[0][q] + c[1][q] * x;
+            let p23 = c[2][q] + c[3][q] * x;
+            let p45 = c[4][q] + c[5][q] * x;
+            let p67 = c[6][q] + c[7][q] * x;
+            out[q] = (p01 + p23 * x2) + (p45 + p67 * x2) * x4;
         }
-        acc
+        out
     }
 
     #[inline]
@@ -239,17 +254,18 @@ impl ArrivalTime {
         ArrivalTime { front, t_det, w13, rule: Rule::new(15), cache: RefCell::new(Box::new([EMPTY_PIECE; SLOTS])) }
     }
 
-    /// Arrival time, front speed and Dewey's parameters at r from one piece lookup.
+    /// Arrival time, the front's slowness 1 / c and Dewey's parameters at r from one
+    /// piece lookup.
     #[inline]
-    pub fn at_with_speed_and_dewey(&self, r: f64) -> (f64, f64, DeweyParams) {
+    pub fn at_with_slowness_and_dewey(&self, r: f64) -> (f64, f64, DeweyParams) {
         if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
-            return (self.at(r), self.front.speed(r), self.dewey(r));
+            return (self.at(r), 1.0 / self.front.speed(r), self.dewey(r));
         }
         let (t, dt_dr, dewey) = self.with_piece(r, |p, x| {
             let v = p.eval::<Q>(x);
             (v[0], v[1], p.dewey(&v))
         });
-        (self.t_det + t, 1.0 / dt_dr, dewey.unwrap_or_else(|| DeweyParams::at(r / self.w13)))
+        (self.t_det + t, dt_dr, dewey.unwrap_or_else(|| DeweyParams::at(r / self.w13)))
     }
 
     /// Dewey's parameters at distance r (scaled distance r / W^(1/3)), from the piece's
@@ -304,8 +320,19 @@ impl ArrivalTime {
         if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
             return (self.at(r), self.front.speed(r));
         }
+        let (t, slowness) = self.at_with_slowness(r);
+        (t, 1.0 / slowness)
+    }
+
+    /// Absolute arrival time and the front's slowness dt_a/dr = 1 / c(r), from one
+    /// interpolant lookup.
+    #[inline]
+    pub fn at_with_slowness(&self, r: f64) -> (f64, f64) {
+        if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
+            return (self.at(r), 1.0 / self.front.speed(r));
+        }
         let [t, dt_dr] = self.with_piece(r, |p, x| p.eval::<2>(x));
-        (self.t_det + t, 1.0 / dt_dr)
+        (self.t_det + t, dt_dr)
     }
 
     /// The distance the front has reached at absolute time t (inverse of `at`), by Newton.

@@ -29,6 +29,8 @@ pub struct Blast {
     pub w13: f64,
     /// c_inf of the scaled time T (sound_speed).
     pub sound_speed: f64,
+    /// sound_speed / W^(1/3): Dewey's scaled time per second, T = time_scale (t - t_a).
+    pub time_scale: f64,
     pub rule: Rule,
 }
 
@@ -43,6 +45,7 @@ impl Blast {
             wind_model: p.wind_model,
             w13: p.charge_mass.cbrt(),
             sound_speed: p.sound_speed,
+            time_scale: p.sound_speed / p.charge_mass.cbrt(),
             rule: Rule::new(12),
         }
     }
@@ -50,18 +53,25 @@ impl Blast {
     /// Blast quantities at a sphere centre distance d.
     #[inline]
     pub fn centre(&self, d: f64) -> CentreBlast {
-        let (ps, tau) = self.law.at(d);
-        let (ta, c) = self.arrival.at_with_speed(d);
-        CentreBlast { ps, tau, c, ta }
+        self.centre_inverse(d, 1.0 / d)
     }
 
-    /// Blast quantities and the wind speed at a sphere centre distance d, from one lookup.
+    /// [`Blast::centre`] given inv_d = 1 / d.
     #[inline]
-    pub fn centre_and_wind(&self, d: f64, t: f64) -> (CentreBlast, f64) {
-        let (ps, tau) = self.law.at(d);
-        let (ta, c, dewey) = self.arrival.at_with_speed_and_dewey(d);
-        let wind = if self.wind_model == WindModel::None { 0.0 } else { dewey.speed(self.wind_model, self.sound_speed * (t - ta) / self.w13) };
-        (CentreBlast { ps, tau, c, ta }, wind)
+    pub fn centre_inverse(&self, d: f64, inv_d: f64) -> CentreBlast {
+        let (ps, inv_tau) = self.law.at_inverse(d, inv_d);
+        let (ta, slowness) = self.arrival.at_with_slowness(d);
+        CentreBlast { ps, inv_tau, slowness, ta }
+    }
+
+    /// Blast quantities and the wind speed at a sphere centre distance d (inv_d = 1 / d),
+    /// from one lookup.
+    #[inline]
+    pub fn centre_and_wind(&self, d: f64, inv_d: f64, t: f64) -> (CentreBlast, f64) {
+        let (ps, inv_tau) = self.law.at_inverse(d, inv_d);
+        let (ta, slowness, dewey) = self.arrival.at_with_slowness_and_dewey(d);
+        let wind = if self.wind_model == WindModel::None { 0.0 } else { dewey.speed(self.wind_model, self.time_scale * (t - ta)) };
+        (CentreBlast { ps, inv_tau, slowness, ta }, wind)
     }
 
     /// Wind speed along the ray at distance d, time t, given that it has started.
@@ -70,8 +80,7 @@ impl Blast {
         if self.wind_model == WindModel::None {
             return 0.0;
         }
-        let t_scaled = self.sound_speed * (t - ta) / self.w13;
-        self.arrival.dewey(d).speed(self.wind_model, t_scaled)
+        self.arrival.dewey(d).speed(self.wind_model, self.time_scale * (t - ta))
     }
 
     /// Free-field overpressure at distance d (cut Friedlander).
@@ -84,7 +93,10 @@ impl Blast {
     #[inline]
     fn front_window(&self, d: f64, radius: f64, b: &CentreBlast) -> (f64, f64) {
         match self.geometry {
-            WaveGeometry::Planar => (b.ta - radius / b.c, b.ta + radius / b.c),
+            WaveGeometry::Planar => {
+                let half = radius * b.slowness;
+                (b.ta - half, b.ta + half)
+            }
             WaveGeometry::Spherical => (self.arrival.at(d - radius), self.arrival.at(d + radius)),
         }
     }
@@ -228,14 +240,15 @@ impl Model {
             for i in 0..5 {
                 let rel = k.pos[i] - blast.charge;
                 let d = rel.norm();
-                let e = rel * (1.0 / d);
+                let inv_d = 1.0 / d;
+                let e = rel * inv_d;
                 let radius = self.vehicle.radii[i];
                 let need_centre = mode.phase[i] != Phase::Ahead || mode.wind[i];
                 if !need_centre && events.is_none() {
                     continue;
                 }
                 let with_wind = mode.wind[i] && !blast_only;
-                let (b, w) = if with_wind { blast.centre_and_wind(d, t) } else { (blast.centre(d), 0.0) };
+                let (b, w) = if with_wind { blast.centre_and_wind(d, inv_d, t) } else { (blast.centre_inverse(d, inv_d), 0.0) };
                 if let Some(g) = events.as_deref_mut() {
                     // with_wind holds where the wind blows (no events in a blast-only evaluation).
                     self.sphere_events(blast, i, t, d, &b, mode.wind[i], g, || k.vel[i].dot(&e) - w);
@@ -366,8 +379,7 @@ impl Model {
             let d = (k.pos[i] - blast.charge).norm();
             let b = blast.centre(d);
             let radius = self.vehicle.radii[i];
-            let s0 = (t - b.ta) / b.tau;
-            let kappa = radius / (b.c * b.tau);
+            let (s0, kappa) = (b.s0(t), b.kappa(radius));
             // Not yet past the sphere (or NaN): no bound.
             if s0.is_nan() || kappa.is_nan() || s0 < kappa {
                 return None;

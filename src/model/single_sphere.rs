@@ -75,9 +75,7 @@ impl System<2> for OneSphere {
         dy[1] = (f - self.drag * v_rel.abs() * v_rel) / self.case.mass;
     }
     fn mode_at(&self, t: f64, _y: &[f64; 2]) -> SphereMode {
-        let s0 = (t - self.blast.ta) / self.blast.tau;
-        let kappa = self.case.radius / (self.blast.c * self.blast.tau);
-        SphereMode { phase: sphere::planar_phase(s0, kappa), wind: self.case.wind_model != WindModel::None && t >= self.blast.ta }
+        SphereMode { phase: sphere::planar_phase(self.blast.s0(t), self.blast.kappa(self.case.radius)), wind: self.case.wind_model != WindModel::None && t >= self.blast.ta }
     }
     fn events(&self, t: f64, y: &[f64; 2], mode: &SphereMode, g: &mut [f64]) {
         let r_c = self.case.radius / self.case.c;
@@ -106,7 +104,7 @@ pub fn displacement(case: &SphereCase, times: &[f64], rtol: f64) -> Vec<f64> {
     let w13 = case.charge_mass.cbrt();
     let sys = OneSphere {
         case: *case,
-        blast: CentreBlast { ps: case.ps, tau: case.tau, c: case.c, ta: case.radius / case.c },
+        blast: CentreBlast::new(case.ps, case.tau, case.c, case.radius / case.c),
         dewey: DeweyParams::at(case.standoff / w13),
         w13,
         drag: sphere::drag_factor(case.air_density, case.drag_coefficient, case.radius),

@@ -174,23 +174,43 @@ pub fn planar_passed_bound(s0: f64, kappa: f64) -> f64 {
     }
 }
 
-/// What the planar force needs of the blast at the sphere's centre.
+/// What the planar force needs of the blast at the sphere's centre. It holds the
+/// reciprocals of the duration and of the front speed (the interpolant gives dt_a/dr
+/// itself), so that s0 and kappa take no division.
 #[derive(Debug, Clone, Copy)]
 pub struct CentreBlast {
     pub ps: f64,
-    pub tau: f64,
-    /// Front speed at the centre distance.
-    pub c: f64,
+    /// 1 / tau.
+    pub inv_tau: f64,
+    /// 1 / c: the front's slowness dt_a/dr at the centre distance.
+    pub slowness: f64,
     /// Absolute arrival time at the centre.
     pub ta: f64,
+}
+
+impl CentreBlast {
+    /// From Ps, tau, the front speed c and the arrival time.
+    pub fn new(ps: f64, tau: f64, c: f64, ta: f64) -> CentreBlast {
+        CentreBlast { ps, inv_tau: 1.0 / tau, slowness: 1.0 / c, ta }
+    }
+
+    /// s0 = (t - t_a) / tau, the time since arrival in units of tau.
+    #[inline]
+    pub fn s0(&self, t: f64) -> f64 {
+        (t - self.ta) * self.inv_tau
+    }
+
+    /// kappa = R / (c tau), the sphere's crossing half-time in units of tau.
+    #[inline]
+    pub fn kappa(&self, radius: f64) -> f64 {
+        radius * self.slowness * self.inv_tau
+    }
 }
 
 /// Magnitude along e (positive = away from the charge) of the planar diffractive force.
 #[inline]
 pub fn planar_force(radius: f64, b: &CentreBlast, t: f64, phase: Phase) -> f64 {
-    let s0 = (t - b.ta) / b.tau;
-    let kappa = radius / (b.c * b.tau);
-    -2.0 * std::f64::consts::PI * radius * radius * b.ps * planar_integral(s0, kappa, phase)
+    -2.0 * std::f64::consts::PI * radius * radius * b.ps * planar_integral(b.s0(t), b.kappa(radius), phase)
 }
 
 /// Spherical-wave force (SPEC 4.2): each surface ring at u = cos(gamma) sits at
@@ -349,11 +369,8 @@ mod tests {
         // Ps = 10 kPa, tau = 1 ms, c = 343 m/s, R = 0.15 m (SPEC 4.1 and 9).
         let r = 0.15;
         let c = 343.0;
-        let b = CentreBlast { ps: 1e4, tau: 1e-3, c, ta: r / c };
-        let force = |t: f64| {
-            let s0 = (t - b.ta) / b.tau;
-            planar_force(r, &b, t, planar_phase(s0, r / (c * b.tau)))
-        };
+        let b = CentreBlast::new(1e4, 1e-3, c, r / c);
+        let force = |t: f64| planar_force(r, &b, t, planar_phase(b.s0(t), b.kappa(r)));
         let (t_max, f_max) = extremum(force, 0.0, 0.6e-3, true);
         assert!((f_max - 445.487).abs() < 5e-4, "peak {f_max}");
         assert!((t_max - 0.3043e-3).abs() < 0.5e-7, "at {t_max}");
@@ -400,7 +417,7 @@ mod tests {
             let (ps, tau) = law.at(d);
             let c = front.speed(d);
             let ta = arrival.at(d);
-            let b = CentreBlast { ps, tau, c, ta };
+            let b = CentreBlast::new(ps, tau, c, ta);
             let planar = |t: f64| planar_force(radius, &b, t, planar_phase((t - ta) / tau, radius / (c * tau)));
             let t_near = arrival.at(d - radius);
             let t_far = arrival.at(d + radius);
