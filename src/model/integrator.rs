@@ -146,7 +146,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     pub fn new<S: System<N, Mode = M>>(sys: &S, method: Method, t: f64, y: [f64; N]) -> Self {
         let mode = sys.mode_at(t, &y);
         let h = match method {
-            Method::Adaptive { max_step, .. } => max_step.min(1e-4),
+            Method::Adaptive { max_step, .. } => max_step,
             Method::Fixed { step } => step,
         };
         let mut s = Stepper {
