@@ -368,13 +368,29 @@ impl Model {
     /// sphere's force magnitude from now on is at most 2 pi R^2 Ps times the largest |I|
     /// ahead of its present s0 ([`sphere::planar_passed_bound`], exact for fixed kappa),
     /// so the sums over spheres bound the future. None where that does not hold.
+    ///
+    /// The moment bound also sees the cancellation between the rotors (the sum of
+    /// |F_i| |r_i| never falls below the running peak when the charge lies on a symmetry
+    /// axis, where the moment is round-off): with D = x - charge and e_i = (D + arm_i) / d_i,
+    /// the moment is sum_i w_i (arm_i x D), where w_i(u) = e^(-u / tau_i) (P_i + Q_i u) at
+    /// u = t' - t for fixed geometry. Factoring out e^(-u / tau_max), with
+    /// delta_i = 1/tau_i - 1/tau_max >= 0 and 1 - e^(-u delta_i) <= u delta_i,
+    /// |M(u)| <= e^(-u / tau_max) (A0 + A1 u + A2 u^2) where A0 = |sum P_i v_i|,
+    /// A1 = |sum Q_i v_i| + sum delta_i |P_i| |v_i|, A2 = sum delta_i |Q_i| |v_i|
+    /// (v_i = arm_i x D), whose maximum is found in closed form. Below 1e-12 of the
+    /// rotors' summed magnitudes the moment is round-off of that cancellation, and no
+    /// maximum there counts: the bound is then 0.
     pub fn decaying_blast_bounds(&self, t: f64, y: &State, mode: &Mode) -> Option<(f64, f64)> {
         let blast = self.blast.as_ref()?;
         if blast.geometry != WaveGeometry::Planar || mode.phase.iter().any(|p| *p != Phase::Passed) {
             return None;
         }
         let k = self.kinematics(y);
+        let dvec = Vector3::new(y[0], y[1], y[2]) - blast.charge;
         let (mut f, mut m) = (0.0, 0.0);
+        let (mut pv, mut qv) = (Vector3::zeros(), Vector3::zeros());
+        let mut terms = [(0.0, 0.0, 0.0, 0.0); 5];
+        let mut rate = f64::INFINITY;
         for i in 0..5 {
             let d = (k.pos[i] - blast.charge).norm();
             let b = blast.centre(d);
@@ -384,10 +400,31 @@ impl Model {
             if s0.is_nan() || kappa.is_nan() || s0 < kappa {
                 return None;
             }
-            let fi = 2.0 * std::f64::consts::PI * radius * radius * b.ps * sphere::planar_passed_bound(s0, kappa);
+            let scale = 2.0 * std::f64::consts::PI * radius * radius * b.ps;
+            let fi = scale * sphere::planar_passed_bound(s0, kappa);
             f += fi;
             m += fi * self.vehicle.offsets[i].norm();
+            if i > 0 {
+                // The force along e_i is -scale I; over d_i it multiplies arm_i x D.
+                let (alpha, a) = sphere::planar_passed_coefficients(kappa);
+                let c = -2.0 * scale * (-s0).exp() / d;
+                let (p, q) = (c * (alpha + a * s0), c * a * b.inv_tau);
+                let v = k.arm[i].cross(&dvec);
+                pv += p * v;
+                qv += q * v;
+                terms[i] = (p.abs(), q.abs(), v.norm(), b.inv_tau);
+                rate = rate.min(b.inv_tau);
+            }
         }
+        let (mut a1, mut a2, mut gross) = (qv.norm(), 0.0, 0.0);
+        for &(p, q, v, inv_tau) in &terms[1..] {
+            let delta = inv_tau - rate;
+            a1 += delta * p * v;
+            a2 += delta * q * v;
+            gross += p * v;
+        }
+        let refined = sphere::decaying_quadratic_max(rate, pv.norm(), a1, a2);
+        let m = if refined <= 1e-12 * gross { 0.0 } else { m.min(refined) };
         Some((f, m))
     }
 
@@ -542,6 +579,62 @@ mod tests {
                 assert_eq!(g1.map(f64::to_bits), g2.map(f64::to_bits), "t = {t}, mode {mode:?}");
                 assert_eq!(d1.map(f64::to_bits), d2.map(f64::to_bits), "t = {t}");
             }
+        }
+    }
+
+    #[test]
+    fn decaying_bounds_hold_ahead_and_see_the_rotor_cancellation() {
+        // For fixed geometry the loads depend on time alone: the bounds at t must cover
+        // |force| and |moment| at every later time, in tilted, spinning, off-axis states;
+        // and with the charge straight above a level vehicle (SPEC 8.3 case 6) the moment
+        // is round-off, which the moment bound must see (the old sum of |F_i| |r_i| never
+        // fell below the running peak there).
+        let tilted = |p: &Parameters| {
+            let mut y = initial_state(p);
+            y[6..10].copy_from_slice(&quaternion_from_euler(0.3, -0.2, 0.7));
+            y
+        };
+        let off_axis = Parameters { initial_x: 3.0, initial_y: -2.0, initial_z: 1.0, ..Parameters::default() };
+        let close = Parameters { initial_x: 1.5, initial_y: 1.0, initial_z: -1.5, ..Parameters::default() };
+        for p in [Parameters::default(), off_axis, close] {
+            let m = Model::new(&p);
+            for y in [initial_state(&p), tilted(&p)] {
+                let t_a = m.blast.as_ref().unwrap().arrival.at((Vector3::new(y[0], y[1], y[2]) - m.blast.as_ref().unwrap().charge).norm());
+                let mut checked = 0;
+                for j in 0..40 {
+                    let t = t_a + 2e-4 + 5e-4 * j as f64;
+                    let mode = m.mode_at(t, &y);
+                    let Some((bf, bm)) = m.decaying_blast_bounds(t, &y, &mode) else { continue };
+                    checked += 1;
+                    assert!(bm > 0.0, "t = {t}: a moment that is not round-off has a positive bound");
+                    for l in 0..400 {
+                        let t2 = t + 1e-4 * l as f64;
+                        let loads = m.loads(t2, &y, &mode, &m.kinematics(&y), true);
+                        assert!(loads.blast_force.norm() <= bf * (1.0 + 1e-12), "force at {t2} above its bound from {t}");
+                        assert!(loads.blast_moment.norm() <= bm * (1.0 + 1e-12), "moment {} at {t2} above its bound {bm} from {t}", loads.blast_moment.norm());
+                    }
+                }
+                assert!(checked > 30, "only {checked} bounded times");
+            }
+        }
+        // Case 6: the charge 5 m straight above (the vehicle level, no spin).
+        let above = Parameters { initial_x: 0.0, initial_y: 0.0, initial_z: 5.0, ..Parameters::default() };
+        let m = Model::new(&above);
+        let y = initial_state(&above);
+        let t = 8e-3;
+        let mode = m.mode_at(t, &y);
+        let (bf, bm) = m.decaying_blast_bounds(t, &y, &mode).unwrap();
+        assert!(bf > 10.0, "the force is not small: {bf}");
+        assert_eq!(bm, 0.0, "the moment is round-off there");
+    }
+
+    #[test]
+    fn decaying_quadratic_max_is_the_maximum() {
+        for (r, a0, a1, a2) in [(250.0, 1.0, 0.0, 0.0), (250.0, 1.0, 900.0, 0.0), (300.0, 0.0, 5.0, 2e5), (1e3, 2.0, 1e4, 1e7), (10.0, 0.0, 0.0, 3.0)] {
+            let bound = sphere::decaying_quadratic_max(r, a0, a1, a2);
+            // Samples over u in [0, 20 / r], 1e-4 / r apart.
+            let sampled = (0..200_000).map(|i| i as f64 * 1e-4 / r).map(|u| (-r * u).exp() * (a0 + a1 * u + a2 * u * u)).fold(0.0, f64::max);
+            assert!(bound >= sampled * (1.0 - 1e-15) && bound <= sampled * (1.0 + 1e-7), "r {r}: {bound} vs sampled {sampled}");
         }
     }
 

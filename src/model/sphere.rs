@@ -163,8 +163,7 @@ pub fn planar_integral(s0: f64, kappa: f64, phase: Phase) -> f64 {
 /// the larger of |I(s0)| and |I(s*)|.
 #[inline]
 pub fn planar_passed_bound(s0: f64, kappa: f64) -> f64 {
-    let a = sinh_minus_kcosh_over_k2(kappa);
-    let alpha = a + sinh(kappa);
+    let (alpha, a) = planar_passed_coefficients(kappa);
     let now = (2.0 * (-s0).exp() * (alpha + a * s0)).abs();
     let s_star = 1.0 - alpha / a;
     if s0 >= s_star {
@@ -172,6 +171,39 @@ pub fn planar_passed_bound(s0: f64, kappa: f64) -> f64 {
     } else {
         now.max(2.0 * a.abs() * (-s_star).exp())
     }
+}
+
+/// (alpha, A) of the passed phase, I(s) = 2 e^(-s) (alpha + A s): A = (sinh k - k cosh k) / k^2
+/// and alpha = A + sinh k.
+#[inline]
+pub fn planar_passed_coefficients(kappa: f64) -> (f64, f64) {
+    let a = sinh_minus_kcosh_over_k2(kappa);
+    (a + sinh(kappa), a)
+}
+
+/// The largest value over u >= 0 of e^(-r u) (a0 + a1 u + a2 u^2), for r > 0 and
+/// a0, a1, a2 >= 0: at u = 0 or where the derivative vanishes,
+/// -(a2 r) u^2 + (2 a2 - a1 r) u + (a1 - a0 r) = 0.
+pub fn decaying_quadratic_max(r: f64, a0: f64, a1: f64, a2: f64) -> f64 {
+    let g = |u: f64| (-r * u).exp() * (a0 + u * (a1 + u * a2));
+    let mut best = a0;
+    let (qa, qb, qc) = (-a2 * r, 2.0 * a2 - a1 * r, a1 - a0 * r);
+    let mut roots = [f64::NAN; 2];
+    if qa != 0.0 {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            let sq = disc.sqrt();
+            roots = [(-qb + sq) / (2.0 * qa), (-qb - sq) / (2.0 * qa)];
+        }
+    } else if qb != 0.0 {
+        roots[0] = -qc / qb;
+    }
+    for u in roots {
+        if u > 0.0 && u.is_finite() {
+            best = best.max(g(u));
+        }
+    }
+    best
 }
 
 /// What the planar force needs of the blast at the sphere's centre. It holds the
