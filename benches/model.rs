@@ -75,9 +75,9 @@ fn main() {
 
     // Closed-form sphere force against the paper's 100-node trapezoid in gamma (SPEC 4.1 case).
     let (r, c, ps, tau) = (0.15, 343.0, 1e4, 1e-3);
-    let b = CentreBlast { ps, tau, c, ta: r / c };
+    let b = CentreBlast::new(ps, tau, c, r / c);
     let kappa = r / (c * tau);
-    let closed = |t: f64| planar_force(r, &b, t, planar_phase((t - b.ta) / tau, kappa));
+    let closed = |t: f64| planar_force(r, &b, t, planar_phase(b.s0(t), b.kappa(r)));
     let trapezoid = |t: f64| {
         let n = 99;
         let mut s = 0.0;

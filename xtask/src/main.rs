@@ -105,13 +105,16 @@ fn demo(project: &Project) -> Result<(), Failure> {
 
 /// `cargo xtask test`: each stage under a banner; the first failure stops the run.
 fn test(project: &Project) -> Result<(), Failure> {
-    util::banner("stage 1/7: cargo test --release --workspace");
+    util::banner("stage 1/7: cargo test --release --workspace, and the benchmarks compile");
     util::run(
         project
             .cargo()
             .args(["test", "--release", "--workspace"])
             .current_dir(&project.root),
     )?;
+    // `cargo test` leaves bench targets out; a benchmark that no longer compiles would
+    // only show at `cargo xtask bench`.
+    util::run(project.cargo().args(["bench", "--workspace", "--no-run"]).current_dir(&project.root))?;
 
     util::banner("stage 2/7: cargo xtask fmu, then the FMU in a Rust host (fmi crate)");
     let fmu = fmu::build_fmu(project)?;
