@@ -444,6 +444,19 @@ pub struct DeweyParams {
     pub a: f64,
 }
 
+/// ln(1 + x), from the C library's ln (a table method, about twice as fast as its
+/// log1p): with u = 1 + x rounded, ln(1 + x) = ln u + (x - (u - 1)) / u to first order in
+/// the rounding error of u, which makes it exact to an ulp or two for every x > -1
+/// (where u - 1 == x the correction is 0; for tiny x, u = 1 and the result is x).
+#[inline]
+fn ln_1p(x: f64) -> f64 {
+    let u = 1.0 + x;
+    if u == 1.0 {
+        return x;
+    }
+    u.ln() + (x - (u - 1.0)) / u
+}
+
 /// (coefficient, exponent) of the four power-law fits: Vs, alpha, beta, a.
 const DEWEY_FITS: [(f64, f64); 4] = [(6.38, -1.51), (1.5, -0.926), (1.64, -0.241), (1.95, -1.02)];
 
@@ -480,10 +493,10 @@ impl DeweyParams {
         let bt = self.beta * t_scaled;
         match model {
             WindModel::None => 0.0,
-            WindModel::Dewey => DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-self.alpha * t_scaled).exp() + self.a * bt.ln_1p()),
+            WindModel::Dewey => DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-self.alpha * t_scaled).exp() + self.a * ln_1p(bt)),
             WindModel::DeweyDecayed => {
                 let decay = (-t_scaled).exp();
-                DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-(self.alpha + 1.0) * t_scaled).exp() + self.a * bt.ln_1p() * decay)
+                DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-(self.alpha + 1.0) * t_scaled).exp() + self.a * ln_1p(bt) * decay)
             }
         }
     }
@@ -708,6 +721,21 @@ mod tests {
             assert!(rel(p.beta, beta) < 0.1, "beta at {s}: {}", p.beta);
             assert!(rel(p.a, a) < 0.1, "a at {s}: {}", p.a);
         }
+    }
+
+    #[test]
+    fn ln_1p_agrees_with_the_c_library() {
+        let mut worst: f64 = 0.0;
+        for i in 0..200_000 {
+            // x from 1e-20 to 1e6 (Dewey's beta T runs from 0 up), and a few near -1.
+            let x = 10f64.powf(-20.0 + 26.0 * i as f64 / 200_000.0);
+            for x in [x, -x.min(0.999_999)] {
+                let (a, b) = (ln_1p(x), x.ln_1p());
+                worst = worst.max(((a - b) / b).abs());
+            }
+        }
+        assert!(worst <= 2.0 * f64::EPSILON, "largest relative difference {worst:e}");
+        assert_eq!(ln_1p(0.0), 0.0);
     }
 
     #[test]
