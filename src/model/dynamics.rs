@@ -379,8 +379,9 @@ impl Model {
     /// A1 = |sum Q_i v_i| + sum delta_i |P_i| |v_i|, A2 = sum delta_i |Q_i| |v_i|
     /// (v_i = arm_i x D), whose maximum is found in closed form. Below 1e-12 of the
     /// rotors' summed magnitudes the moment is round-off of that cancellation, and no
-    /// maximum there counts: the bound is then 0.
-    pub fn decaying_blast_bounds(&self, t: f64, y: &State, mode: &Mode) -> Option<(f64, f64)> {
+    /// maximum there counts: the bound is then 0. The refined bound is worked out only
+    /// where the plain one is above `moment_limit` (the caller's threshold).
+    pub fn decaying_blast_bounds(&self, t: f64, y: &State, mode: &Mode, moment_limit: f64) -> Option<(f64, f64)> {
         let blast = self.blast.as_ref()?;
         if blast.geometry != WaveGeometry::Planar || mode.phase.iter().any(|p| *p != Phase::Passed) {
             return None;
@@ -401,13 +402,14 @@ impl Model {
                 return None;
             }
             let scale = 2.0 * std::f64::consts::PI * radius * radius * b.ps;
-            let fi = scale * sphere::planar_passed_bound(s0, kappa);
+            let (alpha, a) = sphere::planar_passed_coefficients(kappa);
+            let e0 = (-s0).exp();
+            let fi = scale * sphere::planar_passed_bound_with(s0, alpha, a, e0);
             f += fi;
             m += fi * self.vehicle.offsets[i].norm();
             if i > 0 {
                 // The force along e_i is -scale I; over d_i it multiplies arm_i x D.
-                let (alpha, a) = sphere::planar_passed_coefficients(kappa);
-                let c = -2.0 * scale * (-s0).exp() / d;
+                let c = -2.0 * scale * e0 / d;
                 let (p, q) = (c * (alpha + a * s0), c * a * b.inv_tau);
                 let v = k.arm[i].cross(&dvec);
                 pv += p * v;
@@ -415,6 +417,9 @@ impl Model {
                 terms[i] = (p.abs(), q.abs(), v.norm(), b.inv_tau);
                 rate = rate.min(b.inv_tau);
             }
+        }
+        if m <= moment_limit {
+            return Some((f, m));
         }
         let (mut a1, mut a2, mut gross) = (qv.norm(), 0.0, 0.0);
         for &(p, q, v, inv_tau) in &terms[1..] {
@@ -604,7 +609,7 @@ mod tests {
                 for j in 0..40 {
                     let t = t_a + 2e-4 + 5e-4 * j as f64;
                     let mode = m.mode_at(t, &y);
-                    let Some((bf, bm)) = m.decaying_blast_bounds(t, &y, &mode) else { continue };
+                    let Some((bf, bm)) = m.decaying_blast_bounds(t, &y, &mode, 0.0) else { continue };
                     checked += 1;
                     assert!(bm > 0.0, "t = {t}: a moment that is not round-off has a positive bound");
                     for l in 0..400 {
@@ -623,7 +628,7 @@ mod tests {
         let y = initial_state(&above);
         let t = 8e-3;
         let mode = m.mode_at(t, &y);
-        let (bf, bm) = m.decaying_blast_bounds(t, &y, &mode).unwrap();
+        let (bf, bm) = m.decaying_blast_bounds(t, &y, &mode, 0.0).unwrap();
         assert!(bf > 10.0, "the force is not small: {bf}");
         assert_eq!(bm, 0.0, "the moment is round-off there");
     }

@@ -413,7 +413,7 @@ impl Simulation {
         if self.model.blast.is_none() || mode.phase.iter().all(|p| *p == Phase::Ahead) {
             return true;
         }
-        match self.model.decaying_blast_bounds(self.stepper.t1, &self.stepper.y1, mode) {
+        match self.model.decaying_blast_bounds(self.stepper.t1, &self.stepper.y1, mode, 0.5 * self.peak_moment) {
             Some((bf, bm)) => bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment,
             None => false,
         }
@@ -437,7 +437,7 @@ impl Simulation {
         }
         // Far into the decay no new maximum can appear.
         let ya = self.stepper.state_at(a);
-        if let Some((bf, bm)) = self.model.decaying_blast_bounds(a, &ya, &mode) {
+        if let Some((bf, bm)) = self.model.decaying_blast_bounds(a, &ya, &mode, 0.5 * self.peak_moment) {
             if bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment {
                 scan.quiet = true;
                 self.scan = scan;

@@ -164,7 +164,14 @@ pub fn planar_integral(s0: f64, kappa: f64, phase: Phase) -> f64 {
 #[inline]
 pub fn planar_passed_bound(s0: f64, kappa: f64) -> f64 {
     let (alpha, a) = planar_passed_coefficients(kappa);
-    let now = (2.0 * (-s0).exp() * (alpha + a * s0)).abs();
+    planar_passed_bound_with(s0, alpha, a, (-s0).exp())
+}
+
+/// [`planar_passed_bound`] from the coefficients of [`planar_passed_coefficients`] and
+/// e^(-s0), for callers that have them.
+#[inline]
+pub fn planar_passed_bound_with(s0: f64, alpha: f64, a: f64, exp_minus_s0: f64) -> f64 {
+    let now = (2.0 * exp_minus_s0 * (alpha + a * s0)).abs();
     let s_star = 1.0 - alpha / a;
     if s0 >= s_star {
         now
