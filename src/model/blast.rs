@@ -25,6 +25,12 @@ pub fn friedlander(s: f64) -> f64 {
     }
 }
 
+/// Sadovskiy's Ps = c1/d + c2/d^2 + c3/d^3 from inv_d = 1/d.
+#[inline]
+fn sadovskiy_bracket(c1: f64, c2: f64, c3: f64, inv_d: f64) -> f64 {
+    ((c3 * inv_d + c2) * inv_d + c1) * inv_d
+}
+
 /// Peak overpressure and positive-phase duration law.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PeakLaw {
@@ -55,10 +61,7 @@ impl PeakLaw {
     #[inline]
     pub fn at(&self, d: f64) -> (f64, f64) {
         match *self {
-            PeakLaw::Sadovskiy { c1, c2, c3, c_tau } => {
-                let inv = 1.0 / d;
-                (((c3 * inv + c2) * inv + c1) * inv, c_tau * d.sqrt())
-            }
+            PeakLaw::Sadovskiy { c1, c2, c3, c_tau } => (sadovskiy_bracket(c1, c2, c3, 1.0 / d), c_tau * d.sqrt()),
             PeakLaw::Constant { ps, tau } => (ps, tau),
         }
     }
@@ -67,7 +70,7 @@ impl PeakLaw {
     #[inline]
     pub fn at_inverse(&self, d: f64, inv_d: f64) -> (f64, f64) {
         match *self {
-            PeakLaw::Sadovskiy { c1, c2, c3, c_tau } => (((c3 * inv_d + c2) * inv_d + c1) * inv_d, 1.0 / (c_tau * d.sqrt())),
+            PeakLaw::Sadovskiy { c1, c2, c3, c_tau } => (sadovskiy_bracket(c1, c2, c3, inv_d), 1.0 / (c_tau * d.sqrt())),
             PeakLaw::Constant { ps, tau } => (ps, 1.0 / tau),
         }
     }
@@ -313,19 +316,8 @@ impl ArrivalTime {
         self.t_det + self.travel_time(r)
     }
 
-    /// Absolute arrival time and the front speed c(r), from one interpolant lookup
-    /// (c = 1 / (dt_a/dr); agrees with `FrontSpeed::speed` to ~1e-13 relative).
-    #[inline]
-    pub fn at_with_speed(&self, r: f64) -> (f64, f64) {
-        if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
-            return (self.at(r), self.front.speed(r));
-        }
-        let (t, slowness) = self.at_with_slowness(r);
-        (t, 1.0 / slowness)
-    }
-
     /// Absolute arrival time and the front's slowness dt_a/dr = 1 / c(r), from one
-    /// interpolant lookup.
+    /// interpolant lookup (agrees with 1 / `FrontSpeed::speed` to ~1e-13 relative).
     #[inline]
     pub fn at_with_slowness(&self, r: f64) -> (f64, f64) {
         if self.front.a == 0.0 || r < 1e-3 || !r.is_finite() {
@@ -444,8 +436,7 @@ pub struct DeweyParams {
     pub a: f64,
 }
 
-/// ln(1 + x), from the C library's ln (a table method, about twice as fast as its
-/// log1p): with u = 1 + x rounded, ln(1 + x) = ln u + (x - (u - 1)) / u to first order in
+/// ln(1 + x), from the C library's ln (a table method, cheaper than its log1p): with u = 1 + x rounded, ln(1 + x) = ln u + (x - (u - 1)) / u to first order in
 /// the rounding error of u, which makes it exact to an ulp or two for every x > -1
 /// (where u - 1 == x the correction is 0; for tiny x, u = 1 and the result is x).
 #[inline]
@@ -651,8 +642,9 @@ mod tests {
         let ta = ArrivalTime::new(f, 0.25);
         for i in 0..500 {
             let r = 0.002 * 1.02f64.powi(i);
-            let (t, c) = ta.at_with_speed(r);
+            let (t, slowness) = ta.at_with_slowness(r);
             assert_eq!(t, ta.at(r));
+            let c = 1.0 / slowness;
             assert!(rel(c, f.speed(r)) < 1e-11, "r = {r}: {c} vs {}", f.speed(r));
         }
     }
