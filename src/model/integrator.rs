@@ -676,22 +676,20 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let ne = sys.num_events();
         let (crossing, any) = self.crossings(sys, &g_new);
         let (y_start, t_start) = (self.y1, t);
-        if any {
-            // The crossings are located on the dense output.
-            self.build_dense(sys, t_start, &y_start, h, &y_new, k, &mode);
-            self.dense_ready = true;
-            self.dense_pending = false;
-        } else {
+        if !any {
+            // The dense output waits until a state inside the step is asked for.
             self.k_pending.copy_from_slice(&k[..STAGES + 1]);
             self.y_pending = y_new;
             self.h_dense = h;
             self.dense_ready = false;
             self.dense_pending = true;
-        }
-        if !any {
             self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new);
             return;
         }
+        // The crossings are located on the dense output.
+        self.build_dense(sys, t_start, &y_start, h, &y_new, k, &mode);
+        self.dense_ready = true;
+        self.dense_pending = false;
         self.t0 = t_start;
         self.y0 = y_start;
         self.step_mode = mode;
@@ -711,13 +709,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 fa = if fb > 0.0 { -f64::MIN_POSITIVE } else { f64::MIN_POSITIVE };
             }
             let mut side = 0i8;
+            // The bracket's final width: a few ulps of the time.
+            let final_width = |b: f64| 4.0 * f64::EPSILON * b.abs().max(1e-3);
             for _ in 0..100 {
                 let secant = (a * fb - b * fa) / (fb - fa);
                 // At least the final width from either end: the event functions are nearly
                 // linear in t, so the secant often lands on the root, and the next one on
                 // that end again; the probe just inside it then closes the bracket (instead
                 // of bisecting the rest of the step down to a few ulps).
-                let width = 4.0 * f64::EPSILON * b.abs().max(1e-3);
+                let width = final_width(b);
                 let m = if !secant.is_finite() {
                     0.5 * (a + b)
                 } else if b - a > 2.0 * width {
@@ -747,7 +747,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     }
                     side = -1;
                 }
-                if b - a <= 4.0 * f64::EPSILON * b.abs().max(1e-3) {
+                if b - a <= final_width(b) {
                     break;
                 }
             }
