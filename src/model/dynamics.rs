@@ -219,16 +219,16 @@ impl Model {
         mode
     }
 
-    /// Loads at (t, y) in `mode`. `blast_only` skips drag (for the peak search).
+    /// Loads at time t on the state whose kinematics are `k`, in `mode`. `blast_only` skips drag (for the peak search).
     #[inline]
-    pub fn loads(&self, t: f64, y: &State, mode: &Mode, k: &Kinematics, blast_only: bool) -> Loads {
-        self.loads_and_events(t, y, mode, k, blast_only, None)
+    pub fn loads(&self, t: f64, mode: &Mode, k: &Kinematics, blast_only: bool) -> Loads {
+        self.loads_and_events(t, mode, k, blast_only, None)
     }
 
     /// [`Model::loads`], and with `events` the event functions at the same point from the
     /// same per-sphere quantities (what [`Model::events`] computes, value for value).
     #[inline]
-    fn loads_and_events(&self, t: f64, y: &State, mode: &Mode, k: &Kinematics, blast_only: bool, mut events: Option<&mut [f64; NE]>) -> Loads {
+    fn loads_and_events(&self, t: f64, mode: &Mode, k: &Kinematics, blast_only: bool, mut events: Option<&mut [f64; NE]>) -> Loads {
         let mut out = Loads::default();
         if let Some(g) = events.as_deref_mut() {
             g.fill(f64::NAN);
@@ -286,7 +286,6 @@ impl Model {
         let rt = k.rot.transpose();
         out.blast_moment = rt * mb;
         out.drag_moment = rt * md;
-        let _ = y;
         out
     }
 
@@ -302,7 +301,7 @@ impl Model {
     #[inline]
     pub fn rhs_and_events(&self, t: f64, y: &State, thrust: &[f64; 4], mode: &Mode, dy: &mut State, events: Option<&mut [f64; NE]>) -> Loads {
         let k = self.kinematics(y);
-        let loads = self.loads_and_events(t, y, mode, &k, false, events);
+        let loads = self.loads_and_events(t, mode, &k, false, events);
         let (thrust_f, thrust_m) = self.vehicle.thrust_load(thrust);
         let m = self.vehicle.mass;
         let mut f = loads.blast_force + loads.drag_force + k.rot * thrust_f;
@@ -614,7 +613,7 @@ mod tests {
                     assert!(bm > 0.0, "t = {t}: a moment that is not round-off has a positive bound");
                     for l in 0..400 {
                         let t2 = t + 1e-4 * l as f64;
-                        let loads = m.loads(t2, &y, &mode, &m.kinematics(&y), true);
+                        let loads = m.loads(t2, &mode, &m.kinematics(&y), true);
                         assert!(loads.blast_force.norm() <= bf * (1.0 + 1e-12), "force at {t2} above its bound from {t}");
                         assert!(loads.blast_moment.norm() <= bm * (1.0 + 1e-12), "moment {} at {t2} above its bound {bm} from {t}", loads.blast_moment.norm());
                     }

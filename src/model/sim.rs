@@ -399,7 +399,7 @@ impl Simulation {
 
     fn blast_magnitudes(&self, t: f64, y: &State, mode: &Mode) -> (f64, f64) {
         let k = self.model.kinematics(y);
-        let l = self.model.loads(t, y, mode, &k, true);
+        let l = self.model.loads(t, mode, &k, true);
         (l.blast_force.norm(), l.blast_moment.norm())
     }
 
@@ -413,8 +413,15 @@ impl Simulation {
         if self.model.blast.is_none() || mode.phase.iter().all(|p| *p == Phase::Ahead) {
             return true;
         }
-        match self.model.decaying_blast_bounds(self.stepper.t1, &self.stepper.y1, mode, 0.5 * self.peak_moment) {
-            Some((bf, bm)) => bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment,
+        self.decayed_below_peaks(self.stepper.t1, &self.stepper.y1, mode)
+    }
+
+    /// Whether, far into the decay, no maximum from (t, y) on can reach half the running
+    /// peaks ([`Model::decaying_blast_bounds`]).
+    fn decayed_below_peaks(&self, t: f64, y: &State, mode: &Mode) -> bool {
+        let half_moment = 0.5 * self.peak_moment;
+        match self.model.decaying_blast_bounds(t, y, mode, half_moment) {
+            Some((bf, bm)) => bf <= 0.5 * self.peak_force && bm <= half_moment,
             None => false,
         }
     }
@@ -437,12 +444,10 @@ impl Simulation {
         }
         // Far into the decay no new maximum can appear.
         let ya = self.stepper.state_at(a);
-        if let Some((bf, bm)) = self.model.decaying_blast_bounds(a, &ya, &mode, 0.5 * self.peak_moment) {
-            if bf <= 0.5 * self.peak_force && bm <= 0.5 * self.peak_moment {
-                scan.quiet = true;
-                self.scan = scan;
-                return;
-            }
+        if self.decayed_below_peaks(a, &ya, &mode) {
+            scan.quiet = true;
+            self.scan = scan;
+            return;
         }
         scan.quiet = false;
         self.ensure_dense();
@@ -548,7 +553,7 @@ impl Simulation {
         let t = self.time;
         let mode = self.mode_now();
         let k = self.model.kinematics(y);
-        let loads = self.model.loads(t, y, &mode, &k, false);
+        let loads = self.model.loads(t, &mode, &k, false);
         outputs_from(&self.model, t, y, &loads, self.peak_force, self.peak_moment)
     }
 
@@ -972,7 +977,7 @@ pub fn initial_outputs(params: &Parameters, start_time: f64) -> Outputs {
     let t = start_time;
     let mode = model.mode_at(t, &y);
     let k = model.kinematics(&y);
-    let loads = model.loads(t, &y, &mode, &k, false);
+    let loads = model.loads(t, &mode, &k, false);
     let (f, m) = (loads.blast_force.norm(), loads.blast_moment.norm());
     outputs_from(&model, t, &y, &loads, f, m)
 }
