@@ -189,7 +189,7 @@ struct Piece {
     inv_half: f64,
     /// poly[j][q]: coefficient of x^j of quantity q, x in [-1, 1] across the piece. The
     /// Chebyshev interpolants are converted to the monomial basis once, so that all six
-    /// quantities are evaluated by one Horner recurrence (it vectorises); on a piece this
+    /// quantities are evaluated by one polynomial scheme (it vectorises); on a piece this
     /// narrow (2% of its distance) the coefficients fall off fast and the conversion loses
     /// nothing (see the tests against the exact travel time and the fits).
     poly: [[f64; Q]; CHEB_N],
@@ -355,11 +355,9 @@ impl ArrivalTime {
         let mid = 0.5 * (lo + hi);
         let half = 0.5 * (hi - lo);
         let t_lo = self.front.travel_time_exact(lo, &self.rule);
-        let mut values = [0.0; CHEB_N];
-        for (j, v) in values.iter_mut().enumerate() {
-            let x = mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos();
-            *v = t_lo + self.rule.integrate(lo, x, |s| self.front.slowness(s));
-        }
+        // The Chebyshev nodes across the piece, shared by all six quantities.
+        let nodes: [f64; CHEB_N] = std::array::from_fn(|j| mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos());
+        let values = nodes.map(|x| t_lo + self.rule.integrate(lo, x, |s| self.front.slowness(s)));
         let inv_half = 1.0 / half;
         let mut poly = [[0.0; Q]; CHEB_N];
         let time = monomial(&chebyshev_coefficients(&values));
@@ -372,11 +370,7 @@ impl ArrivalTime {
         let dewey_ok = s_lo >= DEWEY_S0 || s_hi <= DEWEY_S0;
         if dewey_ok {
             for (q, fit) in DEWEY_FITS.iter().enumerate() {
-                let mut vals = [0.0; CHEB_N];
-                for (j, v) in vals.iter_mut().enumerate() {
-                    let x = mid + half * (std::f64::consts::PI * (j as f64 + 0.5) / CHEB_N as f64).cos();
-                    *v = dewey_fit(x / self.w13, *fit);
-                }
+                let vals = nodes.map(|x| dewey_fit(x / self.w13, *fit));
                 let m = monomial(&chebyshev_coefficients(&vals));
                 for j in 0..CHEB_N {
                     poly[j][2 + q] = m[j];
