@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadBlast" guid="{13f4ad51-13c3-83de-3b5e-245a0085f609}" description="Quadrotor UAV hit by an explosive blast: diffractive loads on a five-sphere vehicle and its rigid-body motion, after Kakavitsas, Willis, Maity, Wolek, &quot;Fast Estimation of the Diffractive Loads on a Quadrotor UAV Following an Explosive Blast&quot;, Aerospace 2026, 13(7), 646" version="0.1.0" license="MIT" generationTool="QuadBlast 0.1.0 (fmu-build)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadBlast" guid="{e6366dd2-22a0-5772-fc62-1ecf63a88fbe}" description="Quadrotor UAV hit by an explosive blast: diffractive loads on a five-sphere vehicle and its rigid-body motion, after Kakavitsas, Willis, Maity, Wolek, &quot;Fast Estimation of the Diffractive Loads on a Quadrotor UAV Following an Explosive Blast&quot;, Aerospace 2026, 13(7), 646" version="0.1.0" license="MIT" generationTool="QuadBlast 0.1.0 (fmu-build)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadBlast" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -418,7 +418,7 @@
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="solver_tolerance" valueReference="1036" description="Relative tolerance of the Adaptive solver; a tolerance defined in fmi2SetupExperiment overrides it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5e-13" min="1e-14" max="0.001"/>
+      <Real unit="1" start="1e-11" min="1e-14" max="0.001"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="solver_max_step" valueReference="1037" description="Largest internal step of the Adaptive solver" causality="parameter" variability="fixed" initial="exact">

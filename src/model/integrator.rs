@@ -63,11 +63,21 @@ pub struct Stats {
     pub events: u64,
     /// Accepted steps taken with the 5th-order pair (see [`Stepper::step_with`]).
     pub low_order_steps: u64,
+    /// Steps cut at an event and taken again to it ([`EVENT_EDGE`]).
+    pub resteps: u64,
 }
 
 /// After a failed attempt with the 5th-order pair, steps to wait before the next one
 /// (doubling with each consecutive failure, up to this many).
 const LOW_ORDER_MAX_WAIT: u32 = 8;
+
+/// An event located within this fraction of a step from either end takes its state from
+/// the dense output; elsewhere the step is taken again to the event.
+const EVENT_EDGE: f64 = 1e-2;
+
+/// A step that would cross a predicted event ends this fraction past the prediction, so
+/// that the crossing falls inside it, near its end.
+const LAND_PAST: f64 = 3e-3;
 
 /// The last accepted step [t0, t1] with its dense output, and the integrator state.
 #[derive(Debug, Clone)]
@@ -98,6 +108,8 @@ pub struct Stepper<const N: usize, M> {
     f1_ready: bool,
     /// Next trial step.
     h: f64,
+    /// Event values at t0 (NaN where unknown), for predicting the next crossing.
+    g0: [f64; MAX_EVENTS],
     /// Event values at t1 and which events fired at t1.
     g1: [f64; MAX_EVENTS],
     fired_at_t1: u32,
@@ -166,6 +178,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             f1: [0.0; N],
             f1_ready: false,
             h,
+            g0: [f64::NAN; MAX_EVENTS],
             g1: [f64::NAN; MAX_EVENTS],
             fired_at_t1: 0,
             fired_sign: 0,
@@ -194,6 +207,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.dense_pending = false;
         self.f1_ready = false;
         self.fired_at_t1 = 0;
+        self.g0 = [f64::NAN; MAX_EVENTS];
         self.refresh_events(sys);
     }
 
@@ -234,6 +248,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.f64s(&self.f1);
         w.bool(self.f1_ready);
         w.f64(self.h);
+        w.f64s(&self.g0);
         w.f64s(&self.g1);
         w.u32(self.fired_at_t1);
         w.u32(self.fired_sign);
@@ -244,6 +259,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.u64(self.stats.rejected);
         w.u64(self.stats.events);
         w.u64(self.stats.low_order_steps);
+        w.u64(self.stats.resteps);
     }
 
     pub fn decode(r: &mut super::codec::Reader, get_mode: impl Fn(&mut super::codec::Reader) -> Result<M, String>) -> Result<Self, String> {
@@ -281,12 +297,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let f1 = r.f64_array::<N>()?;
         let f1_ready = r.bool()?;
         let h = r.f64()?;
+        let g0 = r.f64_array::<MAX_EVENTS>()?;
         let g1 = r.f64_array::<MAX_EVENTS>()?;
         let fired_at_t1 = r.u32()?;
         let fired_sign = r.u32()?;
         let low_wait = r.u32()?;
         let low_misses = r.u32()?;
-        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()? };
+        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()?, resteps: r.u64()? };
         if low_wait > LOW_ORDER_MAX_WAIT {
             return Err(format!("low-order wait {low_wait} is more than {LOW_ORDER_MAX_WAIT}"));
         }
@@ -294,7 +311,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             return Err("integrator times or step out of range".into());
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && g1.iter().all(|g| !g.is_infinite())) {
+        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && g0.iter().chain(&g1).all(|g| !g.is_infinite())) {
             return Err("non-finite integrator state".into());
         }
         // The dense output's step h_dense was the step taken; t1 - t0 is that step after
@@ -304,7 +321,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, f1, f1_ready, h, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, f1, f1_ready, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -466,6 +483,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.first_stage(sys, &mut k0);
         k[0] = k0;
         let mut rejected_before = false;
+        let crossing = self.predicted_crossing(sys.num_events());
         // The 5th-order pair only where the step size controller asks for max_step or
         // more, i.e. DOP853 would take max_step with error to spare.
         let mut try_low = low_order_ok && self.h >= max_step;
@@ -475,6 +493,17 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         loop {
             let mut h = self.h.min(max_step);
+            let wanted = h;
+            // Ending a step just past a predicted event puts the event near the step's end
+            // (see finish_step); one predicted within the first EVENT_EDGE of the step is
+            // left to it (it lies near the start).
+            if let Some(tc) = crossing {
+                let to_event = (tc - t) * (1.0 + LAND_PAST);
+                if to_event < h && to_event > EVENT_EDGE * h {
+                    h = to_event;
+                    try_low = false;
+                }
+            }
             let remaining = t_limit - t;
             let mut lands = false;
             if h >= remaining || remaining - h < 1e-3 * h {
@@ -543,10 +572,39 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             sys.rhs_and_events(t_new, &y_new, &mode, &mut k[12], &mut g_new[..sys.num_events()]);
             self.stats.rhs_evaluations += 1;
             self.stats.accepted += 1;
-            self.h = h * fac;
+            // A step shortened to land on an event says little about the next one: the
+            // controller keeps the step it wanted, unless this one asks for more.
+            self.h = (h * fac).max(if wanted > h && !rejected_before { wanted } else { 0.0 });
             self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode);
             return Ok(());
         }
+    }
+
+    /// The earliest time after t1 at which an event function is predicted to change sign:
+    /// the secant through its values at t0 and t1 (the event functions are smooth within
+    /// a mode, most of them nearly linear in t).
+    fn predicted_crossing(&self, ne: usize) -> Option<f64> {
+        let dt = self.t1 - self.t0;
+        if !(dt > 0.0) {
+            return None;
+        }
+        let mut first = f64::INFINITY;
+        for i in 0..ne {
+            let (a, b) = (self.g0[i], self.g1[i]);
+            if self.fired_at_t1 & (1 << i) != 0 || !a.is_finite() || !b.is_finite() || b == 0.0 {
+                continue;
+            }
+            let slope = (b - a) / dt;
+            // Heading for zero.
+            if slope == 0.0 || (slope > 0.0) == (b > 0.0) {
+                continue;
+            }
+            let tc = self.t1 - b / slope;
+            if tc > self.t1 && tc < first {
+                first = tc;
+            }
+        }
+        first.is_finite().then_some(first)
     }
 
     /// One step of DOPRI5 from (t1, y1) to t_new = t1 + h (k0 = f(t1, y1)), committed
@@ -640,6 +698,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // difference is at round-off level and is deterministic.
         self.f1 = f_new;
         self.f1_ready = true;
+        self.g0 = self.g1;
         self.g1 = g_new;
     }
 
@@ -758,7 +817,22 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
         }
         let tol = 8.0 * f64::EPSILON * t_event.abs().max(1e-3);
-        let mut y_event = if t_event == t_new { y_new } else { self.dense(t_event) };
+        // The state at the event. The dense output is less accurate than the step inside
+        // [t, t_new] (its error is not what the error estimate measures: taken from it at
+        // front crossings, that error dominated the cancelling yaw rate), but near either
+        // end it approaches the step's own end values (it matches the value and slope
+        // there). Elsewhere the step is taken again, to the event (a shorter step of the
+        // same method in the same mode, within the accepted step's error).
+        let theta = (t_event - t_start) / h;
+        let mut y_event = if t_event == t_new {
+            y_new
+        } else if !(EVENT_EDGE..=1.0 - EVENT_EDGE).contains(&theta) {
+            self.dense(t_event)
+        } else {
+            let mut k_event = *k;
+            self.stats.resteps += 1;
+            self.stages(sys, t_event - t_start, &mut k_event, &mode, true)
+        };
         for i in 0..ne {
             if crossing[i] && roots[i] - t_event <= tol {
                 let dir: i8 = if sign_pos(g_new[i]) { 1 } else { -1 };
@@ -777,6 +851,87 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.y1 = y_event;
         self.f1_ready = false;
         let mode_after = self.mode;
+        self.g0 = self.g1;
         sys.events(t_event, &self.y1, &mode_after, &mut self.g1[..ne]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y'' = -y as (y, y'), with two events: g0 = y - level (nonlinear in t) and
+    /// g1 = t - t_event.
+    struct Oscillator {
+        level: f64,
+        t_event: f64,
+    }
+
+    impl System<2> for Oscillator {
+        type Mode = u32;
+        fn rhs(&self, _t: f64, y: &[f64; 2], _mode: &u32, dy: &mut [f64; 2]) {
+            *dy = [y[1], -y[0]];
+        }
+        fn mode_at(&self, _t: f64, _y: &[f64; 2]) -> u32 {
+            0
+        }
+        fn events(&self, t: f64, y: &[f64; 2], _mode: &u32, g: &mut [f64]) {
+            g[0] = y[0] - self.level;
+            g[1] = t - self.t_event;
+        }
+        fn num_events(&self) -> usize {
+            2
+        }
+        fn switch(&self, mode: &mut u32, _index: usize, _direction: i8) {
+            *mode += 1;
+        }
+    }
+
+    fn run(sys: &Oscillator, max_step: f64, t_end: f64) -> (Vec<(f64, [f64; 2])>, Stats) {
+        let mut s = Stepper::new(sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step }, 0.0, [1.0, 0.0]);
+        let mut at_events = Vec::new();
+        while s.t1 < t_end {
+            let before = s.stats.events;
+            s.step(sys, t_end).unwrap();
+            if s.stats.events > before {
+                at_events.push((s.t1, s.y1));
+            }
+        }
+        (at_events, s.stats)
+    }
+
+    #[test]
+    fn events_are_landed_on_or_stepped_to() {
+        // The event state is the method's own step, not the dense output: cos and sin at
+        // the located times to about the tolerance.
+        let sys = Oscillator { level: 0.3, t_event: 0.37 };
+        let (events, stats) = run(&sys, 0.05, 2.0);
+        assert_eq!(events.len(), 2, "{events:?}");
+        for (t, y) in &events {
+            assert!((y[0] - t.cos()).abs() < 1e-11 && (y[1] + t.sin()).abs() < 1e-11, "t = {t}: {y:?}");
+        }
+        assert!((events[0].0 - 0.37).abs() < 1e-15);
+        assert!((events[1].0 - 0.3f64.acos()).abs() < 1e-14, "{}", events[1].0);
+        // The secant through the last two steps misses cos t = 0.3 by more than the
+        // landing margin (0.05 s steps on its curvature): that step is taken again.
+        assert_eq!(stats.resteps, 1, "{stats:?}");
+        // The event linear in t is predicted exactly and landed on: no step taken twice.
+        let (events, stats) = run(&Oscillator { level: -2.0, t_event: 0.37 }, 0.05, 2.0);
+        assert_eq!(events.len(), 1);
+        assert_eq!(stats.resteps, 0, "{stats:?}");
+    }
+
+    #[test]
+    fn an_unpredicted_event_inside_a_step_is_stepped_to() {
+        // The first step has no previous one to predict from; the event at its middle is
+        // reached by taking the step again to it (the dense output would be used only
+        // within EVENT_EDGE of either end).
+        let sys = Oscillator { level: -2.0, t_event: 0.05 };
+        let (events, stats) = run(&sys, 0.1, 0.2);
+        assert_eq!(events.len(), 1);
+        let (t, y) = events[0];
+        assert!((t - 0.05).abs() < 1e-15);
+        assert!((y[0] - t.cos()).abs() < 1e-13 && (y[1] + t.sin()).abs() < 1e-13, "{y:?}");
+        assert_eq!(stats.resteps, 1, "{stats:?}");
     }
 }

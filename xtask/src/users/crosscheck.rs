@@ -34,7 +34,7 @@ pub fn default_scenario() -> Scenario {
         name: "QuadBlast_default",
         description: "default experiment: 10 kg TNT at the origin at t = 0, vehicle hovering 5 m away \
                       at (0, 2.5, -4.330127) m, hover thrust 4.905 N on every rotor, 0 to 0.09 s, \
-                      communication step 1e-4 s, no tolerance passed (the FMU's own solver_tolerance 5e-13)",
+                      communication step 1e-4 s, no tolerance passed (the FMU's own solver_tolerance 1e-11)",
         stop_time: 0.09,
         step: 1e-4,
         inputs: vec![(0.0, [HOVER_THRUST; 4]), (0.09, [HOVER_THRUST; 4])],
