@@ -71,6 +71,11 @@ pub struct Stats {
 /// (doubling with each consecutive failure, up to this many).
 const LOW_ORDER_MAX_WAIT: u32 = 8;
 
+/// Below this RMS of DOP853's 5th-order error estimate (in tolerances) on a step of
+/// max_step, the next step tries DOPRI5: DOPRI5's own estimate runs about 3-4x higher
+/// (measured on the pulse's decay), so it then meets the tolerance.
+const LOW_ORDER_HINT: f64 = 0.2;
+
 /// An event located within this fraction of a step from either end takes its state from
 /// the dense output; elsewhere the step is taken again to the event.
 const EVENT_EDGE: f64 = 1e-2;
@@ -567,6 +572,17 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 fac = fac.min(1.0);
             }
             // Accepted.
+            if h >= max_step {
+                // On a step of max_step, DOP853's own 5th-order error estimate says whether
+                // the 5th-order pair would meet the tolerance on the next one: try it then
+                // (whatever the wait), and not otherwise.
+                if h * (err5 / N as f64).sqrt() < LOW_ORDER_HINT {
+                    self.low_wait = 0;
+                    self.low_misses = 0;
+                } else {
+                    self.low_wait = self.low_wait.max(1);
+                }
+            }
             let t_new = if lands { t_limit } else { t + h };
             let mut g_new = [f64::NAN; MAX_EVENTS];
             sys.rhs_and_events(t_new, &y_new, &mode, &mut k[12], &mut g_new[..sys.num_events()]);
