@@ -5,8 +5,11 @@
 //! (e.g. which spheres the front has reached), so it is smooth within every step.
 //! Event functions g_i(t, y) mark where the mode changes or the right-hand side has
 //! a kink; a sign change over an accepted step is located on the dense output
-//! (Illinois method), the step is cut there and the mode switched. The solution on
-//! the cut step is the dense output up to the event.
+//! (Illinois method), the step is cut there and the mode switched. The state at the
+//! event is the method's own: a step predicted to cross an event ends just past it
+//! (the event then lies within the step's last EVENT_EDGE, where the dense output
+//! meets the step's end value), and an event found elsewhere is reached by taking the
+//! step again to it.
 //!
 //! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
 //! bit-identical.
@@ -601,7 +604,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// a mode, most of them nearly linear in t).
     fn predicted_crossing(&self, ne: usize) -> Option<f64> {
         let dt = self.t1 - self.t0;
-        if !(dt > 0.0) {
+        if dt <= 0.0 {
             return None;
         }
         let mut first = f64::INFINITY;
