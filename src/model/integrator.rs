@@ -591,8 +591,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             sys.rhs_and_events(t_new, &y_new, &mode, &mut k[12], &mut g_new[..sys.num_events()]);
             self.stats.rhs_evaluations += 1;
             self.stats.accepted += 1;
-            // A step shortened to land on an event says little about the next one: the
-            // controller keeps the step it wanted, unless this one asks for more.
+            // A step shortened to land on an event (or on t_limit) says little about the
+            // next one: the controller keeps the step it wanted, unless this one asks for
+            // more.
             self.h = (h * fac).max(if wanted > h && !rejected_before { wanted } else { 0.0 });
             self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode);
             return Ok(());
@@ -628,8 +629,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
 
     /// One step of DOPRI5 from (t1, y1) to t_new = t1 + h (k0 = f(t1, y1)), committed
     /// when its error estimate meets the tolerance and no event function changes sign
-    /// on it (an event is located on DOP853's 7th-order dense output instead, since
-    /// the state there becomes the solution). Returns whether the step was taken.
+    /// on it (an event is located on DOP853's 7th-order dense output instead, and the
+    /// state there comes from DOP853: see finish_step). Returns whether the step was
+    /// taken.
     ///
     /// Why: with the default max_step (1e-3 s, SPEC 6) most steps of a run are limited by
     /// max_step, not by the error: before the front arrives and long after the pulse,

@@ -98,10 +98,11 @@ pub const DEFAULT_INITIAL_Z: f64 = -4.330127018922193;
 /// Hover thrust per rotor for the default vehicle, m g / 4 (SPEC 5).
 pub const HOVER_THRUST: f64 = 4.905;
 /// Default relative (and absolute) tolerance of the adaptive solver: meets SPEC 6 on all
-/// 36 cases of SPEC 8.3 with a margin of six (worst: d0 = 2.5 m, case 3, yaw rate
-/// 0.17 x its allowance; 2e-11 gave about 0.5 x, 5e-11 about 1 x). Before events were taken from the
-/// step itself (integrator::EVENT_EDGE) the dense output's error at the front crossings
-/// needed 5e-13. Asserted by tests/model_physics.rs, paper_grid_meets_the_accuracy_target.
+/// 36 cases of SPEC 8.3 with a margin of six (worst: d0 = 2.5 m, case 3, yaw rate 0.17 x
+/// its allowance; 2e-11 gave 0.47 x, 5e-11 1.03 x). Before the state at an event came
+/// from the step itself (integrator::EVENT_EDGE), the dense output's error at the front
+/// crossings needed 5e-13. Asserted by tests/model_physics.rs,
+/// paper_grid_meets_the_accuracy_target.
 pub const DEFAULT_SOLVER_TOLERANCE: f64 = 1e-11;
 
 impl Default for Parameters {
