@@ -71,7 +71,9 @@ pub struct Stats {
 }
 
 /// After a failed attempt with the 5th-order pair, steps to wait before the next one
-/// (doubling with each consecutive failure, up to this many).
+/// (doubling with each consecutive failure, up to this many). An accepted DOP853 step of
+/// max_step overrides the wait with its own estimate ([`LOW_ORDER_HINT`]), so the
+/// doubling still counts only where DOP853 then had to shorten the step.
 const LOW_ORDER_MAX_WAIT: u32 = 8;
 
 /// Below this RMS of DOP853's 5th-order error estimate (in tolerances) on a step of
