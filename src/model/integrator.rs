@@ -66,7 +66,7 @@ pub struct Stats {
     pub events: u64,
     /// Accepted steps taken with the 5th-order pair (see [`Stepper::step_with`]).
     pub low_order_steps: u64,
-    /// Steps cut at an event and taken again to it ([`EVENT_EDGE`]).
+    /// Steps cut at an event and taken again to it (an event away from the step's ends).
     pub resteps: u64,
 }
 
