@@ -124,11 +124,11 @@ fn main() {
         .iter()
         .flat_map(|&d0| (0..6).map(move |i| on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64)))
         .collect();
-    let grid_stats = cases.iter().fold((0u64, 0u64, 0u64), |acc, c| {
+    let grid_stats = cases.iter().fold((0u64, 0u64, 0u64, 0u64), |acc, c| {
         let mut sim = Simulation::new(c, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
         sim.advance(0.09).unwrap();
         let s = sim.stats();
-        (acc.0 + s.rhs_evaluations, acc.1 + s.accepted, acc.2 + s.low_order_steps)
+        (acc.0 + s.rhs_evaluations, acc.1 + s.accepted, acc.2 + s.low_order_steps, acc.3 + s.multistep_steps)
     });
     let t_grid = time_it(runs.min(21), 1, || {
         for c in &cases {
@@ -148,6 +148,7 @@ fn main() {
         "scenario_steps_rejected": stats.rejected,
         "scenario_events": stats.events,
         "scenario_steps_low_order": stats.low_order_steps,
+        "scenario_steps_multistep": stats.multistep_steps,
         "rhs_evaluation_s": t_rhs,
         "sphere_force_closed_form_s": t_closed,
         "sphere_force_trapezoid_100_s": t_trap,
@@ -158,6 +159,7 @@ fn main() {
         "grid_rhs_evaluations": grid_stats.0,
         "grid_steps_accepted": grid_stats.1,
         "grid_steps_low_order": grid_stats.2,
+        "grid_steps_multistep": grid_stats.3,
         "targets": {"scenario_90ms_s": 0.5e-3, "grid_36_cases_s": 20e-3, "closed_form_speedup": 10.0},
     });
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");

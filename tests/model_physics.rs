@@ -309,6 +309,24 @@ fn snapshot_and_serialization_continue_bit_for_bit() {
 }
 
 #[test]
+fn a_snapshot_in_the_multistep_tail_continues_bit_for_bit() {
+    // At 60 ms the Adams pair is stepping: the snapshot carries its history.
+    let p = Parameters::default();
+    let mut a = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+    a.advance(0.06).unwrap();
+    let before = a.stats().multistep_steps;
+    assert!(before > 10, "{:?}", a.stats());
+    let mut c = Simulation::deserialize(&a.serialize("guid-x"), "guid-x").unwrap();
+    for _ in 0..150 {
+        a.advance(2e-4).unwrap();
+        c.advance(2e-4).unwrap();
+        assert_eq!(format!("{:?}", a.outputs()), format!("{:?}", c.outputs()));
+    }
+    assert!(a.stats().multistep_steps > before + 25, "{:?}", a.stats());
+    assert_eq!(a.stats(), c.stats());
+}
+
+#[test]
 fn thrust_change_restarts_and_acts() {
     let p = Parameters { blast_enabled: false, air_density: 0.0, solver_tolerance: 1e-12, ..Parameters::default() };
     let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, None).unwrap();

@@ -14,7 +14,7 @@
 //! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
 //! bit-identical.
 
-use super::tableau::{dp5, A, BHH, C, D, E5, STAGES, STAGES_EXT};
+use super::tableau::{adams, dp5, A, BHH, C, D, E5, STAGES, STAGES_EXT};
 
 /// Maximum number of event functions.
 pub const MAX_EVENTS: usize = 32;
@@ -68,6 +68,8 @@ pub struct Stats {
     pub low_order_steps: u64,
     /// Steps cut at an event and taken again to it (an event away from the step's ends).
     pub resteps: u64,
+    /// Accepted steps taken with the Adams pair (see [`Stepper::step_with`]).
+    pub multistep_steps: u64,
 }
 
 /// After a failed attempt with the 5th-order pair, steps to wait before the next one
@@ -88,6 +90,19 @@ const EVENT_EDGE: f64 = 1e-2;
 /// A step that would cross a predicted event ends this fraction past the prediction, so
 /// that the crossing falls inside it, near its end.
 const LAND_PAST: f64 = 3e-3;
+
+/// After a failed attempt with the Adams pair, steps to wait before the next one
+/// (doubling with each consecutive failure, up to this many).
+const MULTISTEP_MAX_WAIT: u32 = 8;
+
+/// What became of an attempt with the Adams pair.
+enum Attempt {
+    Taken,
+    /// Its error estimate failed.
+    Failed,
+    /// An event function changed sign on it.
+    Crossed,
+}
 
 /// The last accepted step [t0, t1] with its dense output, and the integrator state.
 #[derive(Debug, Clone)]
@@ -128,6 +143,15 @@ pub struct Stepper<const N: usize, M> {
     /// consecutive failed attempts.
     low_wait: u32,
     low_misses: u32,
+    /// f at t1 - h, t1 - 2h, ... (h = max_step): the derivatives at the ends of the
+    /// last steps, when they were steps of exactly max_step in one mode with no event;
+    /// the first `hist_len` are valid. With f1 they are the Adams pair's history.
+    hist: [[f64; N]; adams::K - 1],
+    hist_len: u32,
+    /// Steps to wait before the next attempt with the Adams pair, and the number of
+    /// consecutive failed attempts.
+    multi_wait: u32,
+    multi_misses: u32,
     pub stats: Stats,
 }
 
@@ -194,6 +218,10 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             fired_sign: 0,
             low_wait: 0,
             low_misses: 0,
+            hist: [[0.0; N]; adams::K - 1],
+            hist_len: 0,
+            multi_wait: 0,
+            multi_misses: 0,
             stats: Stats::default(),
         };
         s.refresh_events(sys);
@@ -218,6 +246,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.f1_ready = false;
         self.fired_at_t1 = 0;
         self.g0 = [f64::NAN; MAX_EVENTS];
+        self.hist_len = 0;
         self.refresh_events(sys);
     }
 
@@ -264,12 +293,19 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.u32(self.fired_sign);
         w.u32(self.low_wait);
         w.u32(self.low_misses);
+        w.u32(self.hist_len);
+        for row in &self.hist[..self.hist_len as usize] {
+            w.f64s(row);
+        }
+        w.u32(self.multi_wait);
+        w.u32(self.multi_misses);
         w.u64(self.stats.rhs_evaluations);
         w.u64(self.stats.accepted);
         w.u64(self.stats.rejected);
         w.u64(self.stats.events);
         w.u64(self.stats.low_order_steps);
         w.u64(self.stats.resteps);
+        w.u64(self.stats.multistep_steps);
     }
 
     pub fn decode(r: &mut super::codec::Reader, get_mode: impl Fn(&mut super::codec::Reader) -> Result<M, String>) -> Result<Self, String> {
@@ -313,15 +349,28 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let fired_sign = r.u32()?;
         let low_wait = r.u32()?;
         let low_misses = r.u32()?;
-        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()?, resteps: r.u64()? };
+        let hist_len = r.u32()?;
+        if hist_len as usize > adams::K - 1 {
+            return Err(format!("multistep history of {hist_len} steps is more than {}", adams::K - 1));
+        }
+        let mut hist = [[0.0; N]; adams::K - 1];
+        for row in hist[..hist_len as usize].iter_mut() {
+            *row = r.f64_array::<N>()?;
+        }
+        let multi_wait = r.u32()?;
+        let multi_misses = r.u32()?;
+        let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()?, resteps: r.u64()?, multistep_steps: r.u64()? };
         if low_wait > LOW_ORDER_MAX_WAIT {
             return Err(format!("low-order wait {low_wait} is more than {LOW_ORDER_MAX_WAIT}"));
+        }
+        if multi_wait > MULTISTEP_MAX_WAIT {
+            return Err(format!("multistep wait {multi_wait} is more than {MULTISTEP_MAX_WAIT}"));
         }
         if !(t0.is_finite() && t1.is_finite() && t1 >= t0 && h.is_finite() && h > 0.0) {
             return Err("integrator times or step out of range".into());
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && g0.iter().chain(&g1).all(|g| !g.is_infinite())) {
+        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && hist.iter().all(|row| finite(row)) && g0.iter().chain(&g1).all(|g| !g.is_infinite())) {
             return Err("non-finite integrator state".into());
         }
         // The dense output's step h_dense was the step taken; t1 - t0 is that step after
@@ -331,7 +380,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, f1, f1_ready, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, f1, f1_ready, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, multi_wait, multi_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -497,6 +546,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // The 5th-order pair only where the step size controller asks for max_step or
         // more, i.e. DOP853 would take max_step with error to spare.
         let mut try_low = low_order_ok && self.h >= max_step;
+        // The Adams pair needs the same, and a full history of steps of max_step.
+        let mut try_multi = try_low && self.hist_len as usize == adams::K - 1;
+        if try_multi && self.multi_wait > 0 {
+            self.multi_wait -= 1;
+            try_multi = false;
+        }
         if try_low && self.low_wait > 0 {
             self.low_wait -= 1;
             try_low = false;
@@ -512,6 +567,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 if to_event < h && to_event > EVENT_EDGE * h {
                     h = to_event;
                     try_low = false;
+                    try_multi = false;
                 }
             }
             let remaining = t_limit - t;
@@ -523,10 +579,29 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             if h.is_nan() || h <= 16.0 * f64::EPSILON * t.abs().max(1e-300) {
                 return Err(StepError::StepTooSmall { t, h });
             }
+            // A step of exactly max_step continues the uniform grid of the history.
+            let uniform = !lands && h == max_step;
+            if try_multi {
+                try_multi = false;
+                if uniform {
+                    match self.try_multistep(sys, t + h, h, k0, mode, rtol, atol) {
+                        Attempt::Taken => {
+                            self.multi_misses = 0;
+                            return Ok(());
+                        }
+                        // The step is cut at the event and the history starts again: no wait.
+                        Attempt::Crossed => {}
+                        Attempt::Failed => {
+                            self.multi_misses = (self.multi_misses + 1).min(8);
+                            self.multi_wait = (1u32 << (self.multi_misses - 1)).min(MULTISTEP_MAX_WAIT);
+                        }
+                    }
+                }
+            }
             if try_low {
                 try_low = false;
                 let t_new = if lands { t_limit } else { t + h };
-                if self.try_low_order(sys, t_new, h, k0, mode, rtol, atol) {
+                if self.try_low_order(sys, t_new, h, k0, mode, rtol, atol, uniform) {
                     self.low_misses = 0;
                     return Ok(());
                 }
@@ -597,7 +672,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             // next one: the controller keeps the step it wanted, unless this one asks for
             // more.
             self.h = (h * fac).max(if wanted > h && !rejected_before { wanted } else { 0.0 });
-            self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode);
+            self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode, uniform);
             return Ok(());
         }
     }
@@ -641,7 +716,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// the same step meets the same tolerance with 6 evaluations instead of 12 (15 when
     /// DOP853's dense output is needed).
     #[allow(clippy::too_many_arguments)]
-    fn try_low_order<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> bool {
+    fn try_low_order<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64, uniform: bool) -> bool {
         let t = self.t1;
         let y = self.y1;
         let mut k = [[0.0; N]; dp5::STAGES];
@@ -697,17 +772,94 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.h_dense = h;
         self.dense_ready = true;
         self.dense_pending = false;
-        self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new);
+        self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new, uniform);
         self.stats.accepted += 1;
         self.stats.low_order_steps += 1;
         true
+    }
+
+    /// One PECE step of the Adams pair from (t1, y1) to t_new = t1 + h, h = max_step
+    /// (k0 = f(t1, y1); the history holds f at t1 - h, t1 - 2h, ...), committed when
+    /// Milne's estimate of its error meets the tolerance and no event function changes
+    /// sign on it.
+    ///
+    /// Why: after the pulse the steps are limited by max_step and the right-hand side is
+    /// smooth for tens of steps; there the derivatives of the last steps already carry
+    /// what a Runge-Kutta step evaluates anew. The pair makes a 7th-order step from two
+    /// evaluations (DOPRI5 takes 6 for 5th order), with a dense output of the same order.
+    #[allow(clippy::too_many_arguments)]
+    fn try_multistep<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> Attempt {
+        let t = self.t1;
+        let y = self.y1;
+        // F_j of the formulas: f at t - (j - 1) h for j >= 1 (k0, then the history).
+        let past = |j: usize| if j == 0 { &k0 } else { &self.hist[j - 1] };
+        let mut y_pred = y;
+        for i in 0..N {
+            let mut acc = 0.0;
+            for j in 0..adams::K {
+                acc += adams::B[j] * past(j)[i];
+            }
+            y_pred[i] += h * acc;
+        }
+        let mut f_pred = [0.0; N];
+        sys.rhs(t_new, &y_pred, &mode, &mut f_pred);
+        let mut y_new = y;
+        for i in 0..N {
+            let mut acc = adams::M[0] * f_pred[i];
+            for j in 1..adams::K {
+                acc += adams::M[j] * past(j - 1)[i];
+            }
+            y_new[i] += h * acc;
+        }
+        let mut f_new = [0.0; N];
+        let mut g_new = [f64::NAN; MAX_EVENTS];
+        sys.rhs_and_events(t_new, &y_new, &mode, &mut f_new, &mut g_new[..sys.num_events()]);
+        self.stats.rhs_evaluations += 2;
+        let mut err = 0.0;
+        for i in 0..N {
+            let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+            err += (adams::MILNE * (y_new[i] - y_pred[i]) / sk).powi(2);
+        }
+        let err = (err / N as f64).sqrt();
+        if err.is_nan() || err > 1.0 || y_new.iter().any(|v| !v.is_finite()) {
+            return Attempt::Failed;
+        }
+        let (_, any) = self.crossings(sys, &g_new);
+        if any {
+            return Attempt::Crossed;
+        }
+        for r in 0..7 {
+            for i in 0..N {
+                let mut acc = adams::DENSE[0][r] * f_pred[i];
+                for j in 1..adams::K {
+                    acc += adams::DENSE[j][r] * past(j - 1)[i];
+                }
+                self.cont[r][i] = h * acc;
+            }
+        }
+        self.h_dense = h;
+        self.dense_ready = true;
+        self.dense_pending = false;
+        self.commit_step(sys, t, y, t_new, y_new, mode, f_new, g_new, true);
+        self.stats.accepted += 1;
+        self.stats.multistep_steps += 1;
+        Attempt::Taken
     }
 
     /// Make [t, t_new] the last step when it ends without an event: its start, its mode,
     /// the projected new state with the derivative and event values there (first same
     /// as last). The dense output is the caller's.
     #[allow(clippy::too_many_arguments)]
-    fn commit_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: [f64; N], t_new: f64, y_new: [f64; N], mode: M, f_new: [f64; N], g_new: [f64; MAX_EVENTS]) {
+    fn commit_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: [f64; N], t_new: f64, y_new: [f64; N], mode: M, f_new: [f64; N], g_new: [f64; MAX_EVENTS], uniform: bool) {
+        // The derivative at the step's start joins the history when the step continues its
+        // uniform grid (f1 is f(t, y) in this mode: the step's first stage).
+        if uniform && self.f1_ready {
+            self.hist.copy_within(0..adams::K - 2, 1);
+            self.hist[0] = self.f1;
+            self.hist_len = (self.hist_len + 1).min(adams::K as u32 - 1);
+        } else {
+            self.hist_len = 0;
+        }
         self.t0 = t;
         self.y0 = y;
         self.step_mode = mode;
@@ -754,7 +906,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], g_new: [f64; MAX_EVENTS], k: &mut [[f64; N]; STAGES_EXT], mode: M) {
+    fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], g_new: [f64; MAX_EVENTS], k: &mut [[f64; N]; STAGES_EXT], mode: M, uniform: bool) {
         let ne = sys.num_events();
         let (crossing, any) = self.crossings(sys, &g_new);
         let (y_start, t_start) = (self.y1, t);
@@ -765,9 +917,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.h_dense = h;
             self.dense_ready = false;
             self.dense_pending = true;
-            self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new);
+            self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new, uniform);
             return;
         }
+        // The step is cut at an event: the grid starts again after it.
+        self.hist_len = 0;
         // The crossings are located on the dense output.
         self.build_dense(sys, t_start, &y_start, h, &y_new, k, &mode);
         self.dense_ready = true;
@@ -942,6 +1096,63 @@ mod tests {
         let (events, stats) = run(&Oscillator { level: -2.0, t_event: 0.37 }, 0.05, 2.0);
         assert_eq!(events.len(), 1);
         assert_eq!(stats.resteps, 0, "{stats:?}");
+    }
+
+    #[test]
+    fn the_adams_pair_takes_the_smooth_uniform_steps() {
+        // With no maximum to find (low_order_ok), steps of max_step on a smooth stretch go
+        // to the Adams pair once six of them are behind; an event starts the history again.
+        let sys = Oscillator { level: -2.0, t_event: 1.0 };
+        let mut s = Stepper::new(&sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.01 }, 0.0, [1.0, 0.0]);
+        let mut worst_dense: f64 = 0.0;
+        let mut first_multistep = None;
+        let mut after_event = None;
+        while s.t1 < 3.0 {
+            let (events, multi) = (s.stats.events, s.stats.multistep_steps);
+            s.step_with(&sys, 3.0, true).unwrap();
+            if s.stats.multistep_steps > multi {
+                first_multistep.get_or_insert(s.t0);
+                if let Some(te) = after_event {
+                    if s.t0 > te {
+                        after_event = None;
+                        // Six steps of max_step after the event before the next Adams step.
+                        assert!((s.t0 - te - 0.06).abs() < 1e-9, "first Adams step after the event at {te} starts at {}", s.t0);
+                    }
+                }
+                // Its dense output is of the pair's order: exact to about the tolerance.
+                for x in [0.25, 0.5, 0.9] {
+                    let t = s.t0 + x * (s.t1 - s.t0);
+                    let y = s.state_at(t);
+                    worst_dense = worst_dense.max((y[0] - t.cos()).abs()).max((y[1] + t.sin()).abs());
+                }
+            }
+            if s.stats.events > events {
+                after_event = Some(s.t1);
+            }
+        }
+        assert!(first_multistep.is_some_and(|t| (t - 0.06).abs() < 1e-15), "{first_multistep:?} {:?}", s.stats);
+        assert!(after_event.is_none(), "no Adams step after the event");
+        // Of the 300 steps, all but the first six after the start and after the event.
+        assert!(s.stats.multistep_steps >= 285, "{:?}", s.stats);
+        assert!((s.y1[0] - 3f64.cos()).abs() < 1e-10 && (s.y1[1] + 3f64.sin()).abs() < 1e-10, "{:?}", s.y1);
+        assert!(worst_dense < 1e-10, "dense output error {worst_dense:e}");
+        // A snapshot in the middle continues bit for bit (the history is part of it).
+        let mut a = Stepper::new(&sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.01 }, 0.0, [1.0, 0.0]);
+        while a.t1 < 2.0 {
+            a.step_with(&sys, 3.0, true).unwrap();
+        }
+        let mut w = crate::model::codec::Writer(Vec::new());
+        a.encode(&mut w, |m, w| w.u32(*m));
+        let bytes = w.0;
+        let mut r = crate::model::codec::Reader::new(&bytes);
+        let mut b = Stepper::<2, u32>::decode(&mut r, |r| r.u32()).unwrap();
+        let multi = a.stats.multistep_steps;
+        while a.t1 < 3.0 {
+            a.step_with(&sys, 3.0, true).unwrap();
+            b.step_with(&sys, 3.0, true).unwrap();
+            assert_eq!((a.t1, a.y1), (b.t1, b.y1));
+        }
+        assert!(a.stats.multistep_steps > multi + 90);
     }
 
     #[test]

@@ -224,6 +224,170 @@ pub mod dp5 {
     ];
 }
 
+/// The Adams pair of order K on a uniform grid (PECE: Adams-Bashforth predictor,
+/// Adams-Moulton corrector, both of order K), for the steps of `max_step` after the pulse.
+/// Every coefficient is computed here at compile time from its definition: the integral
+/// over the step of the polynomial that interpolates the derivatives at the grid points.
+pub mod adams {
+    /// Order (and number of derivative values each formula uses).
+    pub const K: usize = 7;
+
+    /// Monomial coefficients, degree <= 8.
+    type Poly = [f64; 9];
+
+    const fn mul_linear(p: Poly, root: f64, scale: f64) -> Poly {
+        // p(x) (x - root) * scale
+        let mut q = [0.0; 9];
+        let mut m = 0;
+        while m < 9 {
+            if m + 1 < 9 {
+                q[m + 1] += p[m] * scale;
+            }
+            q[m] -= p[m] * root * scale;
+            m += 1;
+        }
+        q
+    }
+
+    /// The integral from 0 to x of p (coefficient m+1 from m).
+    const fn integral(p: Poly) -> Poly {
+        let mut q = [0.0; 9];
+        let mut m = 0;
+        while m + 1 < 9 {
+            q[m + 1] = p[m] / (m + 1) as f64;
+            m += 1;
+        }
+        q
+    }
+
+    const fn at_one(p: Poly) -> f64 {
+        let mut s = 0.0;
+        let mut m = 0;
+        while m < 9 {
+            s += p[m];
+            m += 1;
+        }
+        s
+    }
+
+    /// Integral from 0 to x of the Lagrange basis polynomial of node j among `nodes`
+    /// (in steps from t_n).
+    const fn basis_integral(nodes: [f64; K], j: usize) -> Poly {
+        let mut p = [0.0; 9];
+        p[0] = 1.0;
+        let mut i = 0;
+        while i < K {
+            if i != j {
+                p = mul_linear(p, nodes[i], 1.0 / (nodes[j] - nodes[i]));
+            }
+            i += 1;
+        }
+        integral(p)
+    }
+
+    /// Local error constant of the formula on `nodes`: integral from 0 to 1 of
+    /// prod (x - node) / K! (the step's error is this times h^(K+1) y^(K+1)).
+    const fn error_constant(nodes: [f64; K]) -> f64 {
+        let mut p = [0.0; 9];
+        p[0] = 1.0;
+        let mut i = 0;
+        let mut factorial = 1.0;
+        while i < K {
+            p = mul_linear(p, nodes[i], 1.0);
+            factorial *= (i + 1) as f64;
+            i += 1;
+        }
+        at_one(integral(p)) / factorial
+    }
+
+    /// Predictor nodes: f at t_n, t_n - h, ..., t_n - (K-1) h.
+    const AB_NODES: [f64; K] = {
+        let mut n = [0.0; K];
+        let mut j = 0;
+        while j < K {
+            n[j] = -(j as f64);
+            j += 1;
+        }
+        n
+    };
+    /// Corrector nodes: f at t_n + h (the predicted point), t_n, ..., t_n - (K-2) h.
+    const AM_NODES: [f64; K] = {
+        let mut n = [0.0; K];
+        let mut j = 0;
+        while j < K {
+            n[j] = 1.0 - j as f64;
+            j += 1;
+        }
+        n
+    };
+
+    /// Predictor: y_p = y_n + h sum_j B[j] f(t_n - j h).
+    pub const B: [f64; K] = {
+        let mut b = [0.0; K];
+        let mut j = 0;
+        while j < K {
+            b[j] = at_one(basis_integral(AB_NODES, j));
+            j += 1;
+        }
+        b
+    };
+
+    /// Weights of the corrector's interpolant, integrated from 0 to x, in the nested
+    /// basis of DOP853's dense output (x, x(1-x), x^2(1-x), ..., x^4(1-x)^3):
+    /// y(t_n + x h) = y_n + h sum_j sum_r DENSE[j][r] b_r(x) F_j, with F_0 = f at the
+    /// predicted point and F_j = f(t_n - (j-1) h).
+    pub const DENSE: [[f64; 7]; K] = {
+        // The nested basis b_r: b_0 = x, then alternately times (1 - x) and times x.
+        let mut basis = [[0.0; 9]; 7];
+        basis[0][1] = 1.0;
+        let mut r = 1;
+        while r < 7 {
+            basis[r] = if r % 2 == 1 { mul_linear(basis[r - 1], 1.0, -1.0) } else { mul_linear(basis[r - 1], 0.0, 1.0) };
+            r += 1;
+        }
+        let mut out = [[0.0; 7]; K];
+        let mut j = 0;
+        while j < K {
+            // b_r has degree r + 1: peel the coefficients off from the top.
+            let mut rest = basis_integral(AM_NODES, j);
+            let mut r = 7;
+            while r > 0 {
+                r -= 1;
+                let c = rest[r + 1] / basis[r][r + 1];
+                out[j][r] = c;
+                let mut m = 0;
+                while m < 9 {
+                    rest[m] -= c * basis[r][m];
+                    m += 1;
+                }
+            }
+            j += 1;
+        }
+        out
+    };
+
+    /// Corrector: y_c = y_n + h sum_j M[j] F_j (F as in [`DENSE`]).
+    pub const M: [f64; K] = {
+        let mut m = [0.0; K];
+        let mut j = 0;
+        while j < K {
+            m[j] = at_one(basis_integral(AM_NODES, j));
+            j += 1;
+        }
+        m
+    };
+
+    /// Milne's estimate of the corrector's local error: MILNE (y_c - y_p), from the two
+    /// error constants (predictor C_p, corrector C_c: y_c - y_p = (C_p - C_c) h^(K+1) y^(K+1)).
+    pub const MILNE: f64 = {
+        let (cp, cc) = (error_constant(AB_NODES), error_constant(AM_NODES));
+        cc / (cp - cc)
+    };
+
+    /// The two error constants, for the tests.
+    pub const ERROR_CONSTANTS: (f64, f64) = (error_constant(AB_NODES), error_constant(AM_NODES));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,6 +413,39 @@ mod tests {
         for k in 0..8 {
             let s: f64 = (0..STAGES).map(|i| A[12][i] * C[i].powi(k)).sum();
             assert!((s - 1.0 / (k as f64 + 1.0)).abs() < 1e-13, "k={k}: {s}");
+        }
+    }
+
+    #[test]
+    fn adams_coefficients() {
+        use super::adams::{B, DENSE, ERROR_CONSTANTS, K, M, MILNE};
+        // The published order-7 values (Hairer, Norsett & Wanner, section III.1): the
+        // predictor's first weight 198721/60480, the corrector's first 19087/60480, and
+        // the error constants 5257/17280 and -275/24192.
+        assert!((B[0] - 198721.0 / 60480.0).abs() < 1e-13, "{}", B[0]);
+        assert!((M[0] - 19087.0 / 60480.0).abs() < 1e-14, "{}", M[0]);
+        assert!((ERROR_CONSTANTS.0 - 5257.0 / 17280.0).abs() < 1e-14);
+        assert!((ERROR_CONSTANTS.1 + 275.0 / 24192.0).abs() < 1e-14);
+        assert!((MILNE - (-275.0 / 24192.0) / (5257.0 / 17280.0 + 275.0 / 24192.0)).abs() < 1e-14);
+        // Both integrate y' = (t - 1/3)^k exactly for k < K (from t = 0 with h = 1).
+        for k in 0..K as i32 {
+            let f = |t: f64| (t - 1.0 / 3.0).powi(k);
+            let exact = ((2.0f64 / 3.0).powi(k + 1) - (-1.0f64 / 3.0).powi(k + 1)) / (k + 1) as f64;
+            let ab: f64 = (0..K).map(|j| B[j] * f(-(j as f64))).sum();
+            let am: f64 = (0..K).map(|j| M[j] * f(1.0 - j as f64)).sum();
+            // Round-off of the sums: the terms reach 1e4 at k = 6.
+            let scale: f64 = (0..K).map(|j| (B[j] * f(-(j as f64))).abs()).sum();
+            let scale_m: f64 = (0..K).map(|j| (M[j] * f(1.0 - j as f64)).abs()).sum();
+            assert!((ab - exact).abs() < 1e-15 * scale, "AB k={k}: {ab} vs {exact}");
+            assert!((am - exact).abs() < 1e-15 * scale_m, "AM k={k}: {am} vs {exact}");
+            // The dense output too, inside the step, in the nested form.
+            for x in [0.1f64, 0.35, 0.5, 0.8, 1.0] {
+                let x1 = 1.0 - x;
+                let basis = [x, x * x1, x * x * x1, x * x * x1 * x1, x.powi(3) * x1 * x1, x.powi(3) * x1.powi(3), x.powi(4) * x1.powi(3)];
+                let y: f64 = (0..K).map(|j| f(1.0 - j as f64) * (0..7).map(|r| DENSE[j][r] * basis[r]).sum::<f64>()).sum();
+                let want = ((x - 1.0 / 3.0).powi(k + 1) - (-1.0f64 / 3.0).powi(k + 1)) / (k + 1) as f64;
+                assert!((y - want).abs() < 1e-15 * scale_m.max(1.0) * 4.0, "dense k={k} x={x}: {y} vs {want}");
+            }
         }
     }
 
