@@ -123,11 +123,14 @@ pub struct Stepper<const N: usize, M> {
     dense_ready: bool,
     /// The 13 stages of the last DOP853 step whose dense output is not built yet (its
     /// three extra evaluations are made only when a state inside the step is asked for:
-    /// [`Stepper::ensure_dense`]); valid when `dense_pending`.
+    /// [`Stepper::ensure_dense`]); valid when `dense_pending`. After a step of the Adams
+    /// pair (`pending_multistep`) only row 0 is used: f at the predicted point (the rest
+    /// of its dense output is the history, which stays as it is until the next step).
     k_pending: [[f64; N]; STAGES + 1],
     /// The step's new solution before projection (what the dense output interpolates to).
     y_pending: [f64; N],
     dense_pending: bool,
+    pending_multistep: bool,
     /// f(t1, y1) in `mode`, when known (first same as last).
     f1: [f64; N],
     f1_ready: bool,
@@ -209,6 +212,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             k_pending: [[0.0; N]; STAGES + 1],
             y_pending: [0.0; N],
             dense_pending: false,
+            pending_multistep: false,
             f1: [0.0; N],
             f1_ready: false,
             h,
@@ -279,6 +283,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.bool(self.dense_ready);
         w.bool(self.dense_pending);
         if self.dense_pending {
+            w.bool(self.pending_multistep);
             for row in &self.k_pending {
                 w.f64s(row);
             }
@@ -331,7 +336,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let dense_pending = r.bool()?;
         let mut k_pending = [[0.0; N]; STAGES + 1];
         let mut y_pending = [0.0; N];
+        let mut pending_multistep = false;
         if dense_pending {
+            pending_multistep = r.bool()?;
             for row in k_pending.iter_mut() {
                 *row = r.f64_array::<N>()?;
             }
@@ -359,6 +366,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         let multi_wait = r.u32()?;
         let multi_misses = r.u32()?;
+        if pending_multistep && hist_len as usize != adams::K - 1 {
+            return Err("a pending multistep dense output without its history".into());
+        }
         let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()?, resteps: r.u64()?, multistep_steps: r.u64()? };
         if low_wait > LOW_ORDER_MAX_WAIT {
             return Err(format!("low-order wait {low_wait} is more than {LOW_ORDER_MAX_WAIT}"));
@@ -380,7 +390,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, f1, f1_ready, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, multi_wait, multi_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, multi_wait, multi_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -405,6 +415,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// system the step was taken with).
     pub fn ensure_dense<S: System<N, Mode = M>>(&mut self, sys: &S) {
         if !self.dense_pending {
+            return;
+        }
+        if self.pending_multistep {
+            self.build_multistep_dense();
+            self.dense_pending = false;
+            self.dense_ready = true;
             return;
         }
         let mut k = [[0.0; N]; STAGES_EXT];
@@ -828,22 +844,33 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if any {
             return Attempt::Crossed;
         }
-        for r in 0..7 {
-            for i in 0..N {
-                let mut acc = adams::DENSE[0][r] * f_pred[i];
-                for j in 1..adams::K {
-                    acc += adams::DENSE[j][r] * past(j - 1)[i];
-                }
-                self.cont[r][i] = h * acc;
-            }
-        }
+        // The dense output waits until a state inside the step is asked for: it needs
+        // f_pred and the history as the commit leaves it (f at t, t - h, ...).
+        self.k_pending[0] = f_pred;
         self.h_dense = h;
-        self.dense_ready = true;
-        self.dense_pending = false;
+        self.dense_ready = false;
+        self.dense_pending = true;
+        self.pending_multistep = true;
         self.commit_step(sys, t, y, t_new, y_new, mode, f_new, g_new, true);
         self.stats.accepted += 1;
         self.stats.multistep_steps += 1;
         Attempt::Taken
+    }
+
+    /// The dense output of the last step, taken with the Adams pair: the corrector's
+    /// interpolant, from f at the predicted point (k_pending[0]) and the history, whose
+    /// first entries are now f at t0, t0 - h, ...
+    fn build_multistep_dense(&mut self) {
+        let h = self.h_dense;
+        for r in 0..7 {
+            for i in 0..N {
+                let mut acc = adams::DENSE[0][r] * self.k_pending[0][i];
+                for j in 1..adams::K {
+                    acc += adams::DENSE[j][r] * self.hist[j - 1][i];
+                }
+                self.cont[r][i] = h * acc;
+            }
+        }
     }
 
     /// Make [t, t_new] the last step when it ends without an event: its start, its mode,
@@ -917,6 +944,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.h_dense = h;
             self.dense_ready = false;
             self.dense_pending = true;
+            self.pending_multistep = false;
             self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new, uniform);
             return;
         }
@@ -1119,7 +1147,10 @@ mod tests {
                         assert!((s.t0 - te - 0.06).abs() < 1e-9, "first Adams step after the event at {te} starts at {}", s.t0);
                     }
                 }
-                // Its dense output is of the pair's order: exact to about the tolerance.
+                // Its dense output (built when asked for) is of the pair's order: exact to
+                // about the tolerance.
+                assert!(s.needs_dense());
+                s.ensure_dense(&sys);
                 for x in [0.25, 0.5, 0.9] {
                     let t = s.t0 + x * (s.t1 - s.t0);
                     let y = s.state_at(t);
