@@ -124,8 +124,9 @@ pub struct Stepper<const N: usize, M> {
     /// The 13 stages of the last DOP853 step whose dense output is not built yet (its
     /// three extra evaluations are made only when a state inside the step is asked for:
     /// [`Stepper::ensure_dense`]); valid when `dense_pending`. After a step of the Adams
-    /// pair (`pending_multistep`) only row 0 is used: f at the predicted point (the rest
-    /// of its dense output is the history, which stays as it is until the next step).
+    /// pair (`pending_multistep`) only rows 0 and 1 are used: f at the predicted point and
+    /// the extrapolation added to the corrector (the rest of its dense output is the
+    /// history, which stays as it is until the next step).
     k_pending: [[f64; N]; STAGES + 1],
     /// The step's new solution before projection (what the dense output interpolates to).
     y_pending: [f64; N],
@@ -827,19 +828,28 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             y_new[i] += h * acc;
         }
-        let mut f_new = [0.0; N];
-        let mut g_new = [f64::NAN; MAX_EVENTS];
-        sys.rhs_and_events(t_new, &y_new, &mode, &mut f_new, &mut g_new[..sys.num_events()]);
-        self.stats.rhs_evaluations += 2;
+        self.stats.rhs_evaluations += 1;
+        // Milne's estimate of the corrector's error, MILNE (y_c - y_p), is checked, and then
+        // added (local extrapolation, as DOPRI5 and DOP853 carry their higher order): the
+        // step's error is then well below the estimate that accepted it.
         let mut err = 0.0;
+        let mut extra = [0.0; N];
         for i in 0..N {
+            extra[i] = adams::MILNE * (y_new[i] - y_pred[i]);
             let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
-            err += (adams::MILNE * (y_new[i] - y_pred[i]) / sk).powi(2);
+            err += (extra[i] / sk).powi(2);
         }
         let err = (err / N as f64).sqrt();
         if err.is_nan() || err > 1.0 || y_new.iter().any(|v| !v.is_finite()) {
             return Attempt::Failed;
         }
+        for i in 0..N {
+            y_new[i] += extra[i];
+        }
+        let mut f_new = [0.0; N];
+        let mut g_new = [f64::NAN; MAX_EVENTS];
+        sys.rhs_and_events(t_new, &y_new, &mode, &mut f_new, &mut g_new[..sys.num_events()]);
+        self.stats.rhs_evaluations += 1;
         let (_, any) = self.crossings(sys, &g_new);
         if any {
             return Attempt::Crossed;
@@ -847,6 +857,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // The dense output waits until a state inside the step is asked for: it needs
         // f_pred and the history as the commit leaves it (f at t, t - h, ...).
         self.k_pending[0] = f_pred;
+        self.k_pending[1] = extra;
         self.h_dense = h;
         self.dense_ready = false;
         self.dense_pending = true;
@@ -859,7 +870,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
 
     /// The dense output of the last step, taken with the Adams pair: the corrector's
     /// interpolant, from f at the predicted point (k_pending[0]) and the history, whose
-    /// first entries are now f at t0, t0 - h, ...
+    /// first entries are now f at t0, t0 - h, ..., plus the extrapolation (k_pending[1])
+    /// in proportion to the time into the step, so that it ends at the step's value.
     fn build_multistep_dense(&mut self) {
         let h = self.h_dense;
         for r in 0..7 {
@@ -870,6 +882,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 }
                 self.cont[r][i] = h * acc;
             }
+        }
+        for i in 0..N {
+            self.cont[0][i] += self.k_pending[1][i];
         }
     }
 
