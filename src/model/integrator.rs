@@ -687,8 +687,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.stats.accepted += 1;
             // A step shortened to land on an event (or on t_limit) says little about the
             // next one: the controller keeps the step it wanted, unless this one asks for
-            // more.
-            self.h = (h * fac).max(if wanted > h && !rejected_before { wanted } else { 0.0 });
+            // more. That holds after a rejection too (then `wanted` is the step the
+            // rejection left): a step across a drag kink fails, and the landing on the
+            // kink that follows must not make the controller start again from the
+            // landing's length.
+            self.h = (h * fac).max(if wanted > h { wanted } else { 0.0 });
             self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode, uniform);
             return Ok(());
         }
