@@ -11,6 +11,11 @@
 //! meets the step's end value), and an event found elsewhere is reached by taking the
 //! step again to it.
 //!
+//! Where the caller needs no load maximum located inside the step (`low_order_ok`),
+//! cheaper methods take the steps that `max_step` limits: an Adams PECE pair of order 7
+//! (two evaluations) once six steps of exactly max_step lie behind in one mode, else
+//! DOPRI5 (six), each accepted on its own error estimate against the same tolerance.
+//!
 //! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
 //! bit-identical.
 
@@ -459,8 +464,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
 
     /// Take one step, never past `t_limit`. With `low_order_ok` (the caller needs no more
     /// than a 4th-order dense output on this step: e.g. no load maximum can lie in it),
-    /// the adaptive method first tries the cheaper 5th-order pair DOPRI5 when the step is
-    /// limited by `max_step` rather than by the error; see [`Stepper::try_low_order`].
+    /// the adaptive method first tries the cheaper methods when the step is limited by
+    /// `max_step` rather than by the error: the Adams pair when its history is full
+    /// (`try_multistep`), then DOPRI5 (`try_low_order`).
     pub fn step_with<S: System<N, Mode = M>>(&mut self, sys: &S, t_limit: f64, low_order_ok: bool) -> Result<(), StepError> {
         match self.method {
             Method::Adaptive { rtol, atol, max_step } => self.step_adaptive(sys, t_limit, rtol, atol, max_step, low_order_ok),

@@ -321,7 +321,7 @@ pub mod adams {
         n
     };
 
-    /// Predictor: y_p = y_n + h sum_j B[j] f(t_n - j h).
+    /// Predictor: `y_p = y_n + h sum_j B[j] f(t_n - j h)`.
     pub const B: [f64; K] = {
         let mut b = [0.0; K];
         let mut j = 0;
@@ -334,7 +334,7 @@ pub mod adams {
 
     /// Weights of the corrector's interpolant, integrated from 0 to x, in the nested
     /// basis of DOP853's dense output (x, x(1-x), x^2(1-x), ..., x^4(1-x)^3):
-    /// y(t_n + x h) = y_n + h sum_j sum_r DENSE[j][r] b_r(x) F_j, with F_0 = f at the
+    /// `y(t_n + x h) = y_n + h sum_j sum_r DENSE[j][r] b_r(x) F_j`, with F_0 = f at the
     /// predicted point and F_j = f(t_n - (j-1) h).
     pub const DENSE: [[f64; 7]; K] = {
         // The nested basis b_r: b_0 = x, then alternately times (1 - x) and times x.
@@ -366,7 +366,7 @@ pub mod adams {
         out
     };
 
-    /// Corrector: y_c = y_n + h sum_j M[j] F_j (F as in [`DENSE`]).
+    /// Corrector: `y_c = y_n + h sum_j M[j] F_j` (F as in [`DENSE`]).
     pub const M: [f64; K] = {
         let mut m = [0.0; K];
         let mut j = 0;
