@@ -84,6 +84,19 @@ fn default_scenario_figures() {
 }
 
 #[test]
+fn a_motor_nearer_than_the_subsonic_centre_still_warns_of_supersonic_wind() {
+    // 10 kg: Dewey's peak wind is Mach 1 at S = 3.412 (7.351 m). The centre at 7.40 m sees
+    // Mach 0.99; the motors on the charge's side, 0.106 m nearer, see Mach 1.01 once the
+    // front reaches them (the check skips only spheres farther out than one found subsonic).
+    let p = Parameters { blast_x: 0.0, blast_y: 0.0, blast_z: 0.0, initial_x: 7.40, initial_y: 0.0, initial_z: 0.0, ..Parameters::default() };
+    let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+    assert!(!sim.take_warnings().iter().any(|w| w.contains("Mach")), "the centre's wind is subsonic");
+    sim.advance(0.03).unwrap();
+    let w = sim.take_warnings();
+    assert!(w.iter().any(|s| s.contains("Mach 1.01") && s.contains("motor")), "{w:?}");
+}
+
+#[test]
 fn impulse_phases_of_default_case() {
     // SPEC 6: +0.89, -1.03 and +0.14 N s along the initial ray in the impulse's three phases.
     let p = Parameters::default();

@@ -697,6 +697,19 @@ mod tests {
     }
 
     #[test]
+    fn dewey_peak_wind_falls_with_distance() {
+        // The validity check relies on it: a sphere farther out than one found subsonic is
+        // subsonic too (the fit above S0, its tangent line below).
+        let mut last = f64::INFINITY;
+        for i in 0..=4000 {
+            let s = 0.01 * 1.002f64.powi(i);
+            let vs = DeweyParams::at(s).vs;
+            assert!(vs < last, "Vs({s}) = {vs} after {last}");
+            last = vs;
+        }
+    }
+
+    #[test]
     fn dewey_fits_follow_the_table() {
         // Dewey (1964) as tabulated for the paper's Figure 1a (shared/reference/dewey_params_table.csv):
         // (S, Vs, alpha, beta, a) at three rows; the power-law fits match within within 10%.

@@ -162,6 +162,10 @@ pub struct Simulation {
     /// dense output when missing, so it is not serialized).
     scan: StepMaxima,
     warned: u8,
+    /// The smallest scaled distance whose peak wind was found subsonic (a cache, not
+    /// serialized: Dewey's peak wind falls with the distance, so no sphere farther out
+    /// needs the fit again).
+    subsonic_from: f64,
     pending_warnings: Vec<String>,
     /// Outputs at `time`, computed on first request (hosts read them one by one).
     outputs_cache: Cell<Option<Outputs>>,
@@ -230,6 +234,7 @@ impl Simulation {
             peak_until: start_time,
             scan: StepMaxima::EMPTY,
             warned: 0,
+            subsonic_from: f64::INFINITY,
             pending_warnings: notes,
             outputs_cache: Cell::new(None),
         };
@@ -588,8 +593,12 @@ impl Simulation {
                     DEWEY_RANGE.0, DEWEY_RANGE.1
                 ));
             }
-            // (Dewey's fits cost a logarithm and four exponentials: only until it warned.)
-            let mach = if self.warned & WARN_MACH == 0 { DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed } else { 0.0 };
+            // (Dewey's fits cost a logarithm and four exponentials: only until it warned,
+            // and only nearer than the nearest distance found subsonic.)
+            let mach = if self.warned & WARN_MACH == 0 && s < self.subsonic_from { DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed } else { 0.0 };
+            if mach < 1.0 && s < self.subsonic_from {
+                self.subsonic_from = s;
+            }
             if mach >= 1.0 {
                 self.warn(WARN_MACH, || format!(
                     "validity: the peak blast wind at S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is Mach {mach:.3}; a constant drag coefficient needs subsonic wind (Mach < 1)"
@@ -757,6 +766,7 @@ impl Simulation {
             peak_until,
             scan: StepMaxima::EMPTY,
             warned,
+            subsonic_from: f64::INFINITY,
             pending_warnings,
             outputs_cache: Cell::new(None),
         };
