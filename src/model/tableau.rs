@@ -321,16 +321,20 @@ pub mod adams {
         n
     };
 
-    /// Predictor: `y_p = y_n + h sum_j B[j] f(t_n - j h)`.
-    pub const B: [f64; K] = {
-        let mut b = [0.0; K];
+    /// The weights of the formula on `nodes`: the integrals over the step of their
+    /// Lagrange basis polynomials.
+    const fn weights(nodes: [f64; K]) -> [f64; K] {
+        let mut w = [0.0; K];
         let mut j = 0;
         while j < K {
-            b[j] = at_one(basis_integral(AB_NODES, j));
+            w[j] = at_one(basis_integral(nodes, j));
             j += 1;
         }
-        b
-    };
+        w
+    }
+
+    /// Predictor: `y_p = y_n + h sum_j B[j] f(t_n - j h)`.
+    pub const B: [f64; K] = weights(AB_NODES);
 
     /// Weights of the corrector's interpolant, integrated from 0 to x, in the nested
     /// basis of DOP853's dense output (x, x(1-x), x^2(1-x), ..., x^4(1-x)^3):
@@ -367,15 +371,7 @@ pub mod adams {
     };
 
     /// Corrector: `y_c = y_n + h sum_j M[j] F_j` (F as in [`DENSE`]).
-    pub const M: [f64; K] = {
-        let mut m = [0.0; K];
-        let mut j = 0;
-        while j < K {
-            m[j] = at_one(basis_integral(AM_NODES, j));
-            j += 1;
-        }
-        m
-    };
+    pub const M: [f64; K] = weights(AM_NODES);
 
     /// Milne's estimate of the corrector's local error: MILNE (y_c - y_p), from the two
     /// error constants (predictor C_p, corrector C_c: y_c - y_p = (C_p - C_c) h^(K+1) y^(K+1)).
