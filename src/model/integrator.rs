@@ -812,7 +812,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// Why: after the pulse the steps are limited by max_step and the right-hand side is
     /// smooth for tens of steps; there the derivatives of the last steps already carry
     /// what a Runge-Kutta step evaluates anew. The pair makes a 7th-order step from two
-    /// evaluations (DOPRI5 takes 6 for 5th order), with a dense output of the same order.
+    /// evaluations (DOPRI5 takes 6 for 5th order), carried at 8th order by adding its
+    /// estimate, with a 7th-order dense output.
     #[allow(clippy::too_many_arguments)]
     fn try_multistep<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> Attempt {
         let t = self.t1;
