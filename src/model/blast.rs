@@ -361,22 +361,18 @@ impl ArrivalTime {
     fn shared_piece(&self, key: u64) -> Piece {
         let id = [self.front.a.to_bits(), self.front.b.to_bits(), self.front.c_inf.to_bits(), self.w13.to_bits(), key];
         // A panic elsewhere while holding the lock leaves the map as it was: still usable.
-        let lookup = |f: &mut dyn FnMut(&mut std::collections::HashMap<[u64; 5], Piece>) -> Option<Piece>| {
-            let mut guard = SHARED_PIECES.lock().unwrap_or_else(|e| e.into_inner());
-            f(guard.get_or_insert_with(Default::default))
-        };
-        if let Some(p) = lookup(&mut |m| m.get(&id).copied()) {
+        let shared = || SHARED_PIECES.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(p) = shared().as_ref().and_then(|m| m.get(&id).copied()) {
             return p;
         }
         // Built outside the lock.
         let piece = self.build_piece(key);
-        lookup(&mut |m| {
-            if m.len() >= SHARED_MAX {
-                m.clear();
-            }
-            m.insert(id, piece);
-            None
-        });
+        let mut guard = shared();
+        let map = guard.get_or_insert_with(Default::default);
+        if map.len() >= SHARED_MAX {
+            map.clear();
+        }
+        map.insert(id, piece);
         piece
     }
 

@@ -595,14 +595,15 @@ impl Simulation {
             }
             // (Dewey's fits cost a logarithm and four exponentials: only until it warned,
             // and only nearer than the nearest distance found subsonic.)
-            let mach = if self.warned & WARN_MACH == 0 && s < self.subsonic_from { DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed } else { 0.0 };
-            if mach < 1.0 && s < self.subsonic_from {
-                self.subsonic_from = s;
-            }
-            if mach >= 1.0 {
-                self.warn(WARN_MACH, || format!(
-                    "validity: the peak blast wind at S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is Mach {mach:.3}; a constant drag coefficient needs subsonic wind (Mach < 1)"
-                ));
+            if self.warned & WARN_MACH == 0 && s < self.subsonic_from {
+                let mach = DEWEY_MACH_SPEED * DeweyParams::at(s).vs / sound_speed;
+                if mach >= 1.0 {
+                    self.warn(WARN_MACH, || format!(
+                        "validity: the peak blast wind at S = {s:.4} m/kg^(1/3) ({who}, t = {t} s) is Mach {mach:.3}; a constant drag coefficient needs subsonic wind (Mach < 1)"
+                    ));
+                } else {
+                    self.subsonic_from = s;
+                }
             }
         }
     }
