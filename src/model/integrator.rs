@@ -192,6 +192,13 @@ fn stage_state<const N: usize>(y: &[f64; N], h: f64, row: &[f64], k: &[[f64; N]]
     ys
 }
 
+/// After a failed attempt with a cheaper method: count it, and wait 1, 2, 4, ... steps
+/// (at most `max`) before the next attempt.
+fn back_off(misses: &mut u32, wait: &mut u32, max: u32) {
+    *misses = (*misses + 1).min(8);
+    *wait = (1u32 << (*misses - 1)).min(max);
+}
+
 #[inline]
 fn sign_pos(v: f64) -> bool {
     v >= 0.0
@@ -614,10 +621,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                         }
                         // The step is cut at the event and the history starts again: no wait.
                         Attempt::Crossed => {}
-                        Attempt::Failed => {
-                            self.multi_misses = (self.multi_misses + 1).min(8);
-                            self.multi_wait = (1u32 << (self.multi_misses - 1)).min(MULTISTEP_MAX_WAIT);
-                        }
+                        Attempt::Failed => back_off(&mut self.multi_misses, &mut self.multi_wait, MULTISTEP_MAX_WAIT),
                     }
                 }
             }
@@ -628,9 +632,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     self.low_misses = 0;
                     return Ok(());
                 }
-                // DOP853 takes this step; wait 1, 2, 4, ... steps before the next attempt.
-                self.low_misses = (self.low_misses + 1).min(8);
-                self.low_wait = (1u32 << (self.low_misses - 1)).min(LOW_ORDER_MAX_WAIT);
+                // DOP853 takes this step.
+                back_off(&mut self.low_misses, &mut self.low_wait, LOW_ORDER_MAX_WAIT);
             }
             let y_new = self.stages(sys, h, &mut k, &mode, true);
             // Error estimate (Hairer's stretched norm of the 5th- and 3rd-order estimators).
