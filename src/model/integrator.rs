@@ -12,8 +12,8 @@
 //! step again to it.
 //!
 //! Where the caller needs no load maximum located inside the step (`low_order_ok`),
-//! cheaper methods take the steps that `max_step` limits: an Adams PECE pair of order 7
-//! (two evaluations) once six steps of exactly max_step lie behind in one mode, else
+//! cheaper methods take the steps that `max_step` limits: an Adams pair of order 7 in
+//! PEC mode (one evaluation) once six steps of exactly max_step lie behind in one mode, else
 //! DOPRI5 (six), each accepted on its own error estimate against the same tolerance.
 //!
 //! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
@@ -140,6 +140,10 @@ pub struct Stepper<const N: usize, M> {
     /// f(t1, y1) in `mode`, when known (first same as last).
     f1: [f64; N],
     f1_ready: bool,
+    /// After a step of the Adams pair, f1 is f at t1 on its predicted state (the pair runs
+    /// in PEC mode: that derivative joins its history), not on y1: a Runge-Kutta step
+    /// evaluates f(t1, y1) first.
+    f1_predicted: bool,
     /// Next trial step.
     h: f64,
     /// Event values at t0 (NaN where unknown), for predicting the next crossing.
@@ -228,6 +232,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             pending_multistep: false,
             f1: [0.0; N],
             f1_ready: false,
+            f1_predicted: false,
             h,
             g0: [f64::NAN; MAX_EVENTS],
             g1: [f64::NAN; MAX_EVENTS],
@@ -304,6 +309,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         w.f64s(&self.f1);
         w.bool(self.f1_ready);
+        w.bool(self.f1_predicted);
         w.f64(self.h);
         w.f64s(&self.g0);
         w.f64s(&self.g1);
@@ -362,6 +368,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         let f1 = r.f64_array::<N>()?;
         let f1_ready = r.bool()?;
+        let f1_predicted = r.bool()?;
         let h = r.f64()?;
         let g0 = r.f64_array::<MAX_EVENTS>()?;
         let g1 = r.f64_array::<MAX_EVENTS>()?;
@@ -403,7 +410,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, multi_wait, multi_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, multi_wait, multi_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -499,8 +506,18 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             sys.rhs(self.t1, &self.y1, &self.mode, &mut self.f1);
             self.stats.rhs_evaluations += 1;
             self.f1_ready = true;
+            self.f1_predicted = false;
         }
         *k0 = self.f1;
+    }
+
+    /// The first stage of a Runge-Kutta step: f(t1, y1), evaluated anew where f1 is the
+    /// Adams pair's derivative at its predicted state.
+    fn runge_kutta_first_stage<S: System<N, Mode = M>>(&mut self, sys: &S, k0: &mut [f64; N]) {
+        if self.f1_predicted {
+            self.f1_ready = false;
+            self.first_stage(sys, k0);
+        }
     }
 
     /// Build the dense output of the step from (t, y) with length h and stages k
@@ -624,6 +641,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                         Attempt::Failed => back_off(&mut self.multi_misses, &mut self.multi_wait, MULTISTEP_MAX_WAIT),
                     }
                 }
+            }
+            // A Runge-Kutta method takes the step.
+            if self.f1_predicted {
+                self.runge_kutta_first_stage(sys, &mut k0);
+                k[0] = k0;
             }
             if try_low {
                 try_low = false;
@@ -807,15 +829,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         true
     }
 
-    /// One PECE step of the Adams pair from (t1, y1) to t_new = t1 + h, h = max_step
+    /// One PEC step of the Adams pair from (t1, y1) to t_new = t1 + h, h = max_step
     /// (k0 = f(t1, y1); the history holds f at t1 - h, t1 - 2h, ...), committed when
     /// Milne's estimate of its error meets the tolerance and no event function changes
     /// sign on it.
     ///
     /// Why: after the pulse the steps are limited by max_step and the right-hand side is
     /// smooth for tens of steps; there the derivatives of the last steps already carry
-    /// what a Runge-Kutta step evaluates anew. The pair makes a 7th-order step from two
-    /// evaluations (DOPRI5 takes 6 for 5th order), carried at 8th order by adding its
+    /// what a Runge-Kutta step evaluates anew. The pair makes a 7th-order step from one
+    /// evaluation (DOPRI5 takes 6 for 5th order), carried at 8th order by adding its
     /// estimate, with a 7th-order dense output.
     #[allow(clippy::too_many_arguments)]
     fn try_multistep<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> Attempt {
@@ -831,8 +853,13 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             y_pred[i] += h * acc;
         }
+        // PEC: f and the event functions at the predicted point are the step's only
+        // evaluation. That f joins the history in place of f at the corrected point (they
+        // differ by the Lipschitz constant times the correction, some 1e-3 of it over a
+        // step here): a second evaluation would buy nothing the error estimate can see.
         let mut f_pred = [0.0; N];
-        sys.rhs(t_new, &y_pred, &mode, &mut f_pred);
+        let mut g_new = [f64::NAN; MAX_EVENTS];
+        sys.rhs_and_events(t_new, &y_pred, &mode, &mut f_pred, &mut g_new[..sys.num_events()]);
         let mut y_new = y;
         for i in 0..N {
             let mut acc = adams::M[0] * f_pred[i];
@@ -856,16 +883,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if err.is_nan() || err > 1.0 || y_new.iter().any(|v| !v.is_finite()) {
             return Attempt::Failed;
         }
-        for i in 0..N {
-            y_new[i] += extra[i];
-        }
-        let mut f_new = [0.0; N];
-        let mut g_new = [f64::NAN; MAX_EVENTS];
-        sys.rhs_and_events(t_new, &y_new, &mode, &mut f_new, &mut g_new[..sys.num_events()]);
-        self.stats.rhs_evaluations += 1;
         let (_, any) = self.crossings(sys, &g_new);
         if any {
             return Attempt::Crossed;
+        }
+        for i in 0..N {
+            y_new[i] += extra[i];
         }
         // The dense output waits until a state inside the step is asked for: it needs
         // f_pred and the history as the commit leaves it (f at t, t - h, ...).
@@ -875,7 +898,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.dense_ready = false;
         self.dense_pending = true;
         self.pending_multistep = true;
-        self.commit_step(sys, t, y, t_new, y_new, mode, f_new, g_new, true);
+        self.commit_step(sys, t, y, t_new, y_new, mode, f_pred, g_new, true);
+        self.f1_predicted = true;
         self.stats.accepted += 1;
         self.stats.multistep_steps += 1;
         Attempt::Taken
@@ -928,6 +952,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // difference is at round-off level and is deterministic.
         self.f1 = f_new;
         self.f1_ready = true;
+        self.f1_predicted = false;
         self.g0 = self.g1;
         self.g1 = g_new;
     }
@@ -1164,9 +1189,11 @@ mod tests {
         let mut first_multistep = None;
         let mut after_event = None;
         while s.t1 < 3.0 {
-            let (events, multi) = (s.stats.events, s.stats.multistep_steps);
+            let (events, multi, evaluations) = (s.stats.events, s.stats.multistep_steps, s.stats.rhs_evaluations);
             s.step_with(&sys, 3.0, true).unwrap();
             if s.stats.multistep_steps > multi {
+                // PEC: one evaluation, at the predicted point.
+                assert_eq!(s.stats.rhs_evaluations - evaluations, 1, "at t = {}", s.t0);
                 first_multistep.get_or_insert(s.t0);
                 if let Some(te) = after_event {
                     if s.t0 > te {
@@ -1200,6 +1227,8 @@ mod tests {
         while a.t1 < 2.0 {
             a.step_with(&sys, 3.0, true).unwrap();
         }
+        // (After an Adams step: f1 is the pair's derivative at its predicted point.)
+        assert!(a.f1_predicted && a.stats.multistep_steps > 100);
         let mut w = crate::model::codec::Writer(Vec::new());
         a.encode(&mut w, |m, w| w.u32(*m));
         let bytes = w.0;

@@ -224,7 +224,7 @@ pub mod dp5 {
     ];
 }
 
-/// The Adams pair of order K on a uniform grid (PECE: Adams-Bashforth predictor,
+/// The Adams pair of order K on a uniform grid (Adams-Bashforth predictor,
 /// Adams-Moulton corrector, both of order K), for the steps of `max_step` after the pulse.
 /// Every coefficient is computed here at compile time from its definition: the integral
 /// over the step of the polynomial that interpolates the derivatives at the grid points.
