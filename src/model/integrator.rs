@@ -96,6 +96,14 @@ const EVENT_EDGE: f64 = 1e-2;
 /// that the crossing falls inside it, near its end.
 const LAND_PAST: f64 = 3e-3;
 
+/// A step cut short to land on a predicted event goes to DOPRI5 (where the caller allows
+/// it) when it is at most this fraction of the step the controller wanted.
+const LANDING_LOW_ORDER: f64 = 0.5;
+
+/// An event predicted nearer than this fraction of the step is left to the step: a
+/// landing there would hardly move (the secant's prediction is then at its resolution).
+const TINY_LANDING: f64 = 1e-4;
+
 /// After a failed attempt with the Adams pair, steps to wait before the next one
 /// (doubling with each consecutive failure, up to this many).
 const MULTISTEP_MAX_WAIT: u32 = 8;
@@ -603,18 +611,32 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.low_wait -= 1;
             try_low = false;
         }
+        // DOPRI5 is tried at most once per step (a rejection leaves the rest to DOP853);
+        // `landing` marks a try on a step cut short to land on an event.
+        let (mut low_tried, mut landing) = (false, false);
         loop {
             let mut h = self.h.min(max_step);
             let wanted = h;
             // Ending a step just past a predicted event puts the event near the step's end
-            // (see finish_step); one predicted within the first EVENT_EDGE of the step is
-            // left to it (it lies near the start).
+            // (see cut_at_event). Such a step, when it is at most LANDING_LOW_ORDER of the
+            // step the controller wanted, is taken with DOPRI5 where the caller allows it:
+            // DOP853's error there is far below the tolerance, and 6 evaluations do. One
+            // predicted within the first EVENT_EDGE of the step is landed on with DOPRI5
+            // too where allowed (if not nearer than TINY_LANDING), else left to the step
+            // (it lies near the start: DOP853 crosses it and is cut there).
             if let Some(tc) = crossing {
                 let to_event = (tc - t) * (1.0 + LAND_PAST);
+                let low = low_order_ok && !low_tried;
                 if to_event < h && to_event > EVENT_EDGE * h {
                     h = to_event;
-                    try_low = false;
                     try_multi = false;
+                    landing = low && h <= LANDING_LOW_ORDER * wanted;
+                    try_low = landing;
+                } else if to_event < h && to_event > TINY_LANDING * h && low {
+                    h = to_event;
+                    try_multi = false;
+                    landing = true;
+                    try_low = true;
                 }
             }
             let remaining = t_limit - t;
@@ -649,13 +671,18 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             if try_low {
                 try_low = false;
+                low_tried = true;
                 let t_new = if lands { t_limit } else { t + h };
                 if self.try_low_order(sys, t_new, h, k0, mode, rtol, atol, uniform) {
-                    self.low_misses = 0;
+                    if !landing {
+                        self.low_misses = 0;
+                    }
                     return Ok(());
                 }
-                // DOP853 takes this step.
-                back_off(&mut self.low_misses, &mut self.low_wait, LOW_ORDER_MAX_WAIT);
+                // DOP853 takes this step; the wait counts the steps of max_step only.
+                if !landing {
+                    back_off(&mut self.low_misses, &mut self.low_wait, LOW_ORDER_MAX_WAIT);
+                }
             }
             let y_new = self.stages(sys, h, &mut k, &mode, true);
             // Error estimate (Hairer's stretched norm of the 5th- and 3rd-order estimators).
@@ -756,36 +783,26 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     }
 
     /// One step of DOPRI5 from (t1, y1) to t_new = t1 + h (k0 = f(t1, y1)), committed
-    /// when its error estimate meets the tolerance and no event function changes sign
-    /// on it (an event is located on DOP853's 7th-order dense output instead, and the
-    /// state there comes from DOP853: see finish_step). Returns whether the step was
-    /// taken.
+    /// when its error estimate meets the tolerance. Returns whether the step was taken.
+    /// An event function that changes sign on it is located on DOPRI5's own dense output
+    /// (4th order, free) and the step is cut there as DOP853's are (`cut_at_event`: the
+    /// state at the event is the step's end value or, near either end, the dense output's;
+    /// else a DOPRI5 step to the event).
     ///
     /// Why: with the default max_step (1e-3 s, SPEC 6) most steps of a run are limited by
     /// max_step, not by the error: before the front arrives and long after the pulse,
     /// where DOP853's error estimate is 1e-3..1e-20 of the tolerance. There DOPRI5 at
     /// the same step meets the same tolerance with 6 evaluations instead of 12 (15 when
-    /// DOP853's dense output is needed).
+    /// DOP853's dense output is needed). So it does on the short steps that land on
+    /// events (the drag kinks: steps of 0.2-65 us against the 0.4-0.7 ms DOP853 wanted).
     #[allow(clippy::too_many_arguments)]
     fn try_low_order<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64, uniform: bool) -> bool {
         let t = self.t1;
         let y = self.y1;
         let mut k = [[0.0; N]; dp5::STAGES];
         k[0] = k0;
-        let mut y_new = y;
         let mut g_new = [f64::NAN; MAX_EVENTS];
-        for s in 1..dp5::STAGES {
-            let ys = stage_state(&y, h, &dp5::A[s], &k, s);
-            // The last stage is f at the new point (row 6 of A holds the weights), with
-            // the event functions there.
-            if s == dp5::STAGES - 1 {
-                sys.rhs_and_events(t_new, &ys, &mode, &mut k[s], &mut g_new[..sys.num_events()]);
-                y_new = ys;
-            } else {
-                sys.rhs(t + dp5::C[s] * h, &ys, &mode, &mut k[s]);
-            }
-        }
-        self.stats.rhs_evaluations += (dp5::STAGES - 1) as u64;
+        let y_new = self.dp5_stages(sys, t_new, h, &mut k, &mode, Some(&mut g_new[..sys.num_events()]));
         let mut err = 0.0;
         for i in 0..N {
             let mut e = 0.0;
@@ -798,10 +815,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let err = (err / N as f64).sqrt();
         // A NaN error counts as a failure.
         if err.is_nan() || err > 1.0 || y_new.iter().any(|v| !v.is_finite()) {
-            return false;
-        }
-        let (_, any) = self.crossings(sys, &g_new);
-        if any {
             return false;
         }
         let last = dp5::STAGES - 1;
@@ -823,10 +836,40 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.h_dense = h;
         self.dense_ready = true;
         self.dense_pending = false;
-        self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new, uniform);
+        let (crossing, any) = self.crossings(sys, &g_new);
+        if any {
+            // Located on this step's own dense output; an event inside the step is reached
+            // by a DOPRI5 step to it.
+            self.cut_at_event(sys, t, t_new, h, y_new, g_new, crossing, mode, |s, t_event| {
+                let mut k_event = [[0.0; N]; dp5::STAGES];
+                k_event[0] = k0;
+                s.dp5_stages(sys, t_event, t_event - t, &mut k_event, &mode, None)
+            });
+        } else {
+            self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new, uniform);
+        }
         self.stats.accepted += 1;
         self.stats.low_order_steps += 1;
         true
+    }
+
+    /// The stages of a DOPRI5 step from (t1, y1) to t_new = t1 + h (k[0] = f(t1, y1)
+    /// given); returns the new solution. The last stage is f at the new point (row 6 of A
+    /// holds the weights), with the event functions there when `g_new` asks for them.
+    fn dp5_stages<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k: &mut [[f64; N]; dp5::STAGES], mode: &M, g_new: Option<&mut [f64]>) -> [f64; N] {
+        let (t, y) = (self.t1, self.y1);
+        for s in 1..dp5::STAGES - 1 {
+            let ys = stage_state(&y, h, &dp5::A[s], k, s);
+            sys.rhs(t + dp5::C[s] * h, &ys, mode, &mut k[s]);
+        }
+        let last = dp5::STAGES - 1;
+        let y_new = stage_state(&y, h, &dp5::A[last], k, last);
+        match g_new {
+            Some(g) => sys.rhs_and_events(t_new, &y_new, mode, &mut k[last], g),
+            None => sys.rhs(t_new, &y_new, mode, &mut k[last]),
+        }
+        self.stats.rhs_evaluations += (dp5::STAGES - 1) as u64;
+        y_new
     }
 
     /// One PEC step of the Adams pair from (t1, y1) to t_new = t1 + h, h = max_step
@@ -987,7 +1030,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
 
     #[allow(clippy::too_many_arguments)]
     fn finish_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, t_new: f64, h: f64, y_new: [f64; N], g_new: [f64; MAX_EVENTS], k: &mut [[f64; N]; STAGES_EXT], mode: M, uniform: bool) {
-        let ne = sys.num_events();
         let (crossing, any) = self.crossings(sys, &g_new);
         let (y_start, t_start) = (self.y1, t);
         if !any {
@@ -1001,12 +1043,27 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new, uniform);
             return;
         }
-        // The step is cut at an event: the grid starts again after it.
-        self.hist_len = 0;
         // The crossings are located on the dense output.
         self.build_dense(sys, t_start, &y_start, h, &y_new, k, &mode);
         self.dense_ready = true;
         self.dense_pending = false;
+        self.cut_at_event(sys, t_start, t_new, h, y_new, g_new, crossing, mode, |s, t_event| {
+            let mut k_event = *k;
+            s.stages(sys, t_event - t_start, &mut k_event, &mode, true)
+        });
+    }
+
+    /// Cut the step [t_start, t_new] of length h (its dense output built, y_new at its
+    /// end, g_new the event values there) at its earliest crossing: locate every crossing
+    /// on the dense output, take the state at the event and switch the mode of every
+    /// event there. `restep(self, t_event)` takes the step again, to t_event, with the
+    /// step's own method (from self.t1, self.y1, which are still the step's start).
+    #[allow(clippy::too_many_arguments)]
+    fn cut_at_event<S: System<N, Mode = M>>(&mut self, sys: &S, t_start: f64, t_new: f64, h: f64, y_new: [f64; N], g_new: [f64; MAX_EVENTS], crossing: [bool; MAX_EVENTS], mode: M, restep: impl FnOnce(&mut Self, f64) -> [f64; N]) {
+        let ne = sys.num_events();
+        let y_start = self.y1;
+        // The grid starts again after the event.
+        self.hist_len = 0;
         self.t0 = t_start;
         self.y0 = y_start;
         self.step_mode = mode;
@@ -1087,9 +1144,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         } else if !(EVENT_EDGE..=1.0 - EVENT_EDGE).contains(&theta) {
             self.dense(t_event)
         } else {
-            let mut k_event = *k;
             self.stats.resteps += 1;
-            self.stages(sys, t_event - t_start, &mut k_event, &mode, true)
+            restep(self, t_event)
         };
         for i in 0..ne {
             if crossing[i] && roots[i] - t_event <= tol {
@@ -1255,5 +1311,37 @@ mod tests {
         assert!((t - 0.05).abs() < 1e-15);
         assert!((y[0] - t.cos()).abs() < 1e-13 && (y[1] + t.sin()).abs() < 1e-13, "{y:?}");
         assert_eq!(stats.resteps, 1, "{stats:?}");
+    }
+
+    #[test]
+    fn dopri5_steps_locate_their_events_and_land_on_predicted_ones() {
+        // Where the caller allows the cheaper methods (low_order_ok), a DOPRI5 step that
+        // crosses an event is cut at it on its own dense output, and the event in its
+        // middle is reached by a DOPRI5 step: 1 + 6 + 6 evaluations, where DOP853 took
+        // 1 + 12 + 3 (dense) + 12.
+        let sys = Oscillator { level: -2.0, t_event: 0.005 };
+        let method = Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.01 };
+        let mut s = Stepper::new(&sys, method, 0.0, [1.0, 0.0]);
+        s.step_with(&sys, 1.0, true).unwrap();
+        assert_eq!((s.stats.events, s.stats.resteps, s.stats.low_order_steps, s.stats.rhs_evaluations), (1, 1, 1, 13), "{:?}", s.stats);
+        assert!((s.t1 - 0.005).abs() < 1e-15, "{}", s.t1);
+        assert!((s.y1[0] - s.t1.cos()).abs() < 1e-13 && (s.y1[1] + s.t1.sin()).abs() < 1e-13, "{:?}", s.y1);
+        // A step cut to land on a predicted event, at most half the step wanted, is a
+        // DOPRI5 step (from 0.37 to just past 0.373: 0.3 of max_step).
+        let sys = Oscillator { level: -2.0, t_event: 0.373 };
+        let mut s = Stepper::new(&sys, method, 0.0, [1.0, 0.0]);
+        while s.stats.events == 0 {
+            let (low, multi, evaluations) = (s.stats.low_order_steps, s.stats.multistep_steps, s.stats.rhs_evaluations);
+            s.step_with(&sys, 1.0, true).unwrap();
+            if s.stats.events > 0 {
+                assert_eq!((s.stats.low_order_steps - low, s.stats.multistep_steps - multi), (1, 0), "{:?}", s.stats);
+                // (7 after an Adams step: f at the step's start is evaluated first.)
+                assert!(s.stats.rhs_evaluations - evaluations <= 7, "{:?}", s.stats);
+                assert!((s.t0 - 0.37).abs() < 1e-12, "{}", s.t0);
+            }
+        }
+        assert!((s.t1 - 0.373).abs() < 1e-15, "{}", s.t1);
+        assert!((s.y1[0] - s.t1.cos()).abs() < 1e-11 && (s.y1[1] + s.t1.sin()).abs() < 1e-11, "{:?}", s.y1);
+        assert_eq!(s.stats.resteps, 0);
     }
 }
