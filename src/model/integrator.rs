@@ -15,6 +15,11 @@
 //! cheaper methods take the steps that `max_step` limits: an Adams pair of order 7 in
 //! PEC mode (one evaluation) once six steps of exactly max_step lie behind in one mode, else
 //! DOPRI5 (six), each accepted on its own error estimate against the same tolerance.
+//! Where DOP853 takes steps of max_step that DOPRI5 could not, the Adams pair starts at
+//! max_step / 8 from a history read off DOP853's dense output, and doubles its spacing
+//! as its estimate allows; it runs in PECE mode (two evaluations) where an estimate of
+//! the Lipschitz constant says PEC would not be stable. DOPRI5 also takes the short
+//! steps that land on events.
 //!
 //! A `Stepper` is plain data: `Clone` is a snapshot from which the continuation is
 //! bit-identical.
@@ -96,6 +101,26 @@ const EVENT_EDGE: f64 = 1e-2;
 /// that the crossing falls inside it, near its end.
 const LAND_PAST: f64 = 3e-3;
 
+/// The Adams pair's history holds up to twice the derivatives it uses: with all of them
+/// its spacing can double (every other one is the history at twice the spacing).
+const HIST_MAX: usize = 2 * (adams::K - 1);
+
+/// Where DOP853 takes steps of max_step that DOPRI5 could not, the Adams pair starts at
+/// max_step / FINE_SPLIT, its history read off the DOP853 step's dense output; its
+/// spacing doubles (towards max_step) when its estimate says the doubled step would pass.
+const FINE_SPLIT: f64 = 8.0;
+
+/// An accepted Adams step with its estimate below this (in tolerances) doubles the
+/// spacing: the estimate scales as h^8, so the doubled step's is then below 1/2.
+const DOUBLE_BELOW: f64 = 1.0 / 512.0;
+
+/// The Adams pair runs in PEC mode (one evaluation per step) where h L is below this
+/// (L the last estimate of the Lipschitz constant): half the bound of PEC's stability.
+const PEC_STABLE: f64 = 0.0125;
+
+/// PEC steps before the next PECE step renews the estimate of L.
+const PEC_RECHECK: u32 = 16;
+
 /// A step cut short to land on a predicted event goes to DOPRI5 (where the caller allows
 /// it) when it is at most this fraction of the step the controller wanted.
 const LANDING_LOW_ORDER: f64 = 0.5;
@@ -110,7 +135,8 @@ const MULTISTEP_MAX_WAIT: u32 = 8;
 
 /// What became of an attempt with the Adams pair.
 enum Attempt {
-    Taken,
+    /// Accepted, with its error estimate (in tolerances).
+    Taken(f64),
     /// Its error estimate failed.
     Failed,
     /// An event function changed sign on it.
@@ -164,11 +190,17 @@ pub struct Stepper<const N: usize, M> {
     /// consecutive failed attempts.
     low_wait: u32,
     low_misses: u32,
-    /// f at t1 - h, t1 - 2h, ... (h = max_step): the derivatives at the ends of the
-    /// last steps, when they were steps of exactly max_step in one mode with no event;
-    /// the first `hist_len` are valid. With f1 they are the Adams pair's history.
-    hist: [[f64; N]; adams::K - 1],
+    /// f at t1 - h, t1 - 2h, ... (h = `hist_h`): the derivatives at the starts of the
+    /// last steps, when they were steps of exactly hist_h in one mode with no event (or,
+    /// for hist_h = max_step / FINE_SPLIT, taken from a DOP853 step's dense output); the
+    /// first `hist_len` are valid. With f1 they are the Adams pair's history.
+    hist: [[f64; N]; HIST_MAX],
     hist_len: u32,
+    hist_h: f64,
+    /// The Lipschitz constant seen by the last PECE step of the Adams pair (infinite until
+    /// one), and the PEC steps since.
+    lipschitz: f64,
+    pec_steps: u32,
     /// Steps to wait before the next attempt with the Adams pair, and the number of
     /// consecutive failed attempts.
     multi_wait: u32,
@@ -248,8 +280,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             fired_sign: 0,
             low_wait: 0,
             low_misses: 0,
-            hist: [[0.0; N]; adams::K - 1],
+            hist: [[0.0; N]; HIST_MAX],
             hist_len: 0,
+            hist_h: h,
+            lipschitz: f64::INFINITY,
+            pec_steps: 0,
             multi_wait: 0,
             multi_misses: 0,
             stats: Stats::default(),
@@ -326,6 +361,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.u32(self.low_wait);
         w.u32(self.low_misses);
         w.u32(self.hist_len);
+        w.f64(self.hist_h);
+        w.f64(self.lipschitz);
+        w.u32(self.pec_steps);
         for row in &self.hist[..self.hist_len as usize] {
             w.f64s(row);
         }
@@ -385,16 +423,25 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let low_wait = r.u32()?;
         let low_misses = r.u32()?;
         let hist_len = r.u32()?;
-        if hist_len as usize > adams::K - 1 {
-            return Err(format!("multistep history of {hist_len} steps is more than {}", adams::K - 1));
+        if hist_len as usize > HIST_MAX {
+            return Err(format!("multistep history of {hist_len} steps is more than {HIST_MAX}"));
         }
-        let mut hist = [[0.0; N]; adams::K - 1];
+        let hist_h = r.f64()?;
+        if !(hist_h > 0.0 && hist_h.is_finite()) {
+            return Err(format!("multistep spacing {hist_h} is not positive"));
+        }
+        let lipschitz = r.f64()?;
+        let pec_steps = r.u32()?;
+        if !(lipschitz >= 0.0) || pec_steps > PEC_RECHECK {
+            return Err(format!("multistep stability estimate {lipschitz} after {pec_steps} steps is out of range"));
+        }
+        let mut hist = [[0.0; N]; HIST_MAX];
         for row in hist[..hist_len as usize].iter_mut() {
             *row = r.f64_array::<N>()?;
         }
         let multi_wait = r.u32()?;
         let multi_misses = r.u32()?;
-        if pending_multistep && hist_len as usize != adams::K - 1 {
+        if pending_multistep && (hist_len as usize) < adams::K - 1 {
             return Err("a pending multistep dense output without its history".into());
         }
         let stats = Stats { rhs_evaluations: r.u64()?, accepted: r.u64()?, rejected: r.u64()?, events: r.u64()?, low_order_steps: r.u64()?, resteps: r.u64()?, multistep_steps: r.u64()? };
@@ -418,7 +465,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, multi_wait, multi_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, hist_h, lipschitz, pec_steps, multi_wait, multi_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -601,9 +648,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // The 5th-order pair only where the step size controller asks for max_step or
         // more, i.e. DOP853 would take max_step with error to spare.
         let mut try_low = low_order_ok && self.h >= max_step;
-        // The Adams pair needs the same, and a full history of steps of max_step.
-        let mut try_multi = try_low && self.hist_len as usize == adams::K - 1;
-        if try_multi && self.multi_wait > 0 {
+        // The Adams pair needs a full history, and the controller asking for at least its
+        // spacing.
+        let mut try_multi = low_order_ok && self.hist_len as usize >= adams::K - 1 && self.h >= self.hist_h;
+        let multi_waited = try_multi && self.multi_wait > 0;
+        if multi_waited {
             self.multi_wait -= 1;
             try_multi = false;
         }
@@ -614,6 +663,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // DOPRI5 is tried at most once per step (a rejection leaves the rest to DOP853);
         // `landing` marks a try on a step cut short to land on an event.
         let (mut low_tried, mut landing) = (false, false);
+        // Whether to start the Adams pair's history at a fraction of max_step after this step.
+        let mut fine = false;
         loop {
             let mut h = self.h.min(max_step);
             let wanted = h;
@@ -652,10 +703,16 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             let uniform = !lands && h == max_step;
             if try_multi {
                 try_multi = false;
-                if uniform {
-                    match self.try_multistep(sys, t + h, h, k0, mode, rtol, atol) {
-                        Attempt::Taken => {
+                // A step of the history's spacing, within this one (no event predicted in
+                // it, t_limit not reached).
+                let ha = self.hist_h;
+                if !lands && ha <= h {
+                    match self.try_multistep(sys, t + ha, ha, k0, mode, rtol, atol) {
+                        Attempt::Taken(err) => {
                             self.multi_misses = 0;
+                            if err <= DOUBLE_BELOW && self.hist_len as usize == HIST_MAX && 2.0 * ha <= max_step {
+                                self.double_spacing();
+                            }
                             return Ok(());
                         }
                         // The step is cut at the event and the history starts again: no wait.
@@ -736,6 +793,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     self.low_misses = 0;
                 } else {
                     self.low_wait = self.low_wait.max(1);
+                    // Nor would the Adams pair at max_step: it may at a fraction of it.
+                    fine = low_order_ok && uniform;
                 }
             }
             let t_new = if lands { t_limit } else { t + h };
@@ -751,8 +810,47 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             // landing's length.
             self.h = (h * fac).max(if wanted > h { wanted } else { 0.0 });
             self.finish_step(sys, t, t_new, h, y_new, g_new, &mut k, mode, uniform);
+            // (The Adams pair's wait after a failure counts these steps too.)
+            if fine && self.t1 == t_new {
+                if self.multi_wait == 0 {
+                    self.start_fine_history(sys, max_step / FINE_SPLIT);
+                } else if !multi_waited {
+                    self.multi_wait -= 1;
+                }
+            }
             return Ok(());
         }
+    }
+
+    /// The Adams pair's history at spacing hf (hf <= (t1 - t0) / 6) from the last step's
+    /// dense output: f at t1 - j hf, j = 1..6, in the step's mode (the step had no event).
+    fn start_fine_history<S: System<N, Mode = M>>(&mut self, sys: &S, hf: f64) {
+        self.ensure_dense(sys);
+        let mode = self.step_mode;
+        for j in 0..adams::K - 1 {
+            let tj = self.t1 - (j + 1) as f64 * hf;
+            let yj = self.dense(tj);
+            sys.rhs(tj, &yj, &mode, &mut self.hist[j]);
+        }
+        self.stats.rhs_evaluations += (adams::K - 1) as u64;
+        self.hist_h = hf;
+        self.hist_len = (adams::K - 1) as u32;
+    }
+
+    /// Double the Adams pair's spacing: every other derivative of a full history is the
+    /// history at twice the spacing. The last step's dense output, which needs the
+    /// history at its own spacing, is built first.
+    fn double_spacing(&mut self) {
+        if self.dense_pending && self.pending_multistep {
+            self.build_multistep_dense();
+            self.dense_pending = false;
+            self.dense_ready = true;
+        }
+        for j in 0..adams::K - 1 {
+            self.hist[j] = self.hist[2 * j + 1];
+        }
+        self.hist_h *= 2.0;
+        self.hist_len = (adams::K - 1) as u32;
     }
 
     /// The earliest time after t1 at which an event function is predicted to change sign:
@@ -846,7 +944,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                 s.dp5_stages(sys, t_event, t_event - t, &mut k_event, &mode, None)
             });
         } else {
-            self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new, uniform);
+            self.commit_step(sys, t, y, t_new, y_new, mode, k[last], g_new, uniform.then_some(h));
         }
         self.stats.accepted += 1;
         self.stats.low_order_steps += 1;
@@ -872,15 +970,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         y_new
     }
 
-    /// One PEC step of the Adams pair from (t1, y1) to t_new = t1 + h, h = max_step
-    /// (k0 = f(t1, y1); the history holds f at t1 - h, t1 - 2h, ...), committed when
+    /// One PEC (or PECE) step of the Adams pair from (t1, y1) to t_new = t1 + h, h the
+    /// history's spacing (k0 = f(t1, y1); the history holds f at t1 - h, t1 - 2h, ...), committed when
     /// Milne's estimate of its error meets the tolerance and no event function changes
     /// sign on it.
     ///
     /// Why: after the pulse the steps are limited by max_step and the right-hand side is
     /// smooth for tens of steps; there the derivatives of the last steps already carry
     /// what a Runge-Kutta step evaluates anew. The pair makes a 7th-order step from one
-    /// evaluation (DOPRI5 takes 6 for 5th order), carried at 8th order by adding its
+    /// evaluation (two in PECE mode; DOPRI5 takes 6 for 5th order), carried at 8th order by adding its
     /// estimate, with a 7th-order dense output.
     #[allow(clippy::too_many_arguments)]
     fn try_multistep<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> Attempt {
@@ -896,10 +994,14 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             y_pred[i] += h * acc;
         }
-        // PEC: f and the event functions at the predicted point are the step's only
-        // evaluation. That f joins the history in place of f at the corrected point (they
-        // differ by the Lipschitz constant times the correction, some 1e-3 of it over a
-        // step here): a second evaluation would buy nothing the error estimate can see.
+        // f and the event functions at the predicted point. In PEC mode that is the step's
+        // only evaluation, and that f joins the history in place of f at the corrected
+        // point (they differ by the Lipschitz constant L times the correction). PEC is
+        // stable only while |h L| stays below about 0.025 (the order-7 pair's parasitic
+        // root leaves the unit disc there; PECE is stable to beyond 0.2), so a step also
+        // evaluates f at the corrected point (PECE) where no estimate of L says PEC is
+        // safe, and every PEC_RECHECK steps to renew the estimate.
+        let pece = !(h * self.lipschitz < PEC_STABLE) || self.pec_steps >= PEC_RECHECK;
         let mut f_pred = [0.0; N];
         let mut g_new = [f64::NAN; MAX_EVENTS];
         sys.rhs_and_events(t_new, &y_pred, &mode, &mut f_pred, &mut g_new[..sys.num_events()]);
@@ -933,6 +1035,24 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         for i in 0..N {
             y_new[i] += extra[i];
         }
+        let f_history = if pece {
+            let mut f_new = [0.0; N];
+            sys.rhs(t_new, &y_new, &mode, &mut f_new);
+            self.stats.rhs_evaluations += 1;
+            // L in the direction of the correction, in the error norm's weights.
+            let (mut df, mut dy) = (0.0, 0.0);
+            for i in 0..N {
+                let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+                df += ((f_new[i] - f_pred[i]) / sk).powi(2);
+                dy += ((y_new[i] - y_pred[i]) / sk).powi(2);
+            }
+            self.lipschitz = if dy > 0.0 { (df / dy).sqrt() } else if df == 0.0 { 0.0 } else { f64::INFINITY };
+            self.pec_steps = 0;
+            f_new
+        } else {
+            self.pec_steps += 1;
+            f_pred
+        };
         // The dense output waits until a state inside the step is asked for: it needs
         // f_pred and the history as the commit leaves it (f at t, t - h, ...).
         self.k_pending[0] = f_pred;
@@ -941,11 +1061,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.dense_ready = false;
         self.dense_pending = true;
         self.pending_multistep = true;
-        self.commit_step(sys, t, y, t_new, y_new, mode, f_pred, g_new, true);
-        self.f1_predicted = true;
+        self.commit_step(sys, t, y, t_new, y_new, mode, f_history, g_new, Some(h));
+        self.f1_predicted = !pece;
         self.stats.accepted += 1;
         self.stats.multistep_steps += 1;
-        Attempt::Taken
+        Attempt::Taken(err)
     }
 
     /// The dense output of the last step, taken with the Adams pair: the corrector's
@@ -972,15 +1092,21 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// the projected new state with the derivative and event values there (first same
     /// as last). The dense output is the caller's.
     #[allow(clippy::too_many_arguments)]
-    fn commit_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: [f64; N], t_new: f64, y_new: [f64; N], mode: M, f_new: [f64; N], g_new: [f64; MAX_EVENTS], uniform: bool) {
+    fn commit_step<S: System<N, Mode = M>>(&mut self, sys: &S, t: f64, y: [f64; N], t_new: f64, y_new: [f64; N], mode: M, f_new: [f64; N], g_new: [f64; MAX_EVENTS], spacing: Option<f64>) {
         // The derivative at the step's start joins the history when the step continues its
         // uniform grid (f1 is f(t, y) in this mode: the step's first stage).
-        if uniform && self.f1_ready {
-            self.hist.copy_within(0..adams::K - 2, 1);
-            self.hist[0] = self.f1;
-            self.hist_len = (self.hist_len + 1).min(adams::K as u32 - 1);
-        } else {
-            self.hist_len = 0;
+        match spacing {
+            Some(h) if self.f1_ready => {
+                if h != self.hist_h {
+                    // A grid of another spacing starts here.
+                    self.hist_h = h;
+                    self.hist_len = 0;
+                }
+                self.hist.copy_within(0..HIST_MAX - 1, 1);
+                self.hist[0] = self.f1;
+                self.hist_len = (self.hist_len + 1).min(HIST_MAX as u32);
+            }
+            _ => self.hist_len = 0,
         }
         self.t0 = t;
         self.y0 = y;
@@ -1040,7 +1166,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.dense_ready = false;
             self.dense_pending = true;
             self.pending_multistep = false;
-            self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new, uniform);
+            self.commit_step(sys, t_start, y_start, t_new, y_new, mode, k[12], g_new, uniform.then_some(h));
             return;
         }
         // The crossings are located on the dense output.
@@ -1064,6 +1190,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let y_start = self.y1;
         // The grid starts again after the event.
         self.hist_len = 0;
+        // And the next step of max_step is DOP853's, whose estimate then says whether
+        // DOPRI5 may follow: just after a drag kink (small relative speed, a near-kink)
+        // DOPRI5's own estimate passed a 1-ms step that made the grid's largest yaw-rate
+        // error (1.4e-10 rad/s at d0 = 5 m, case 3; DOP853 takes 0.16-0.58 ms steps there).
+        self.low_wait = self.low_wait.max(1);
         self.t0 = t_start;
         self.y0 = y_start;
         self.step_mode = mode;
@@ -1242,14 +1373,20 @@ mod tests {
         let sys = Oscillator { level: -2.0, t_event: 1.0 };
         let mut s = Stepper::new(&sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.01 }, 0.0, [1.0, 0.0]);
         let mut worst_dense: f64 = 0.0;
+        let mut pece = 0;
         let mut first_multistep = None;
         let mut after_event = None;
         while s.t1 < 3.0 {
             let (events, multi, evaluations) = (s.stats.events, s.stats.multistep_steps, s.stats.rhs_evaluations);
             s.step_with(&sys, 3.0, true).unwrap();
             if s.stats.multistep_steps > multi {
-                // PEC: one evaluation, at the predicted point.
-                assert_eq!(s.stats.rhs_evaluations - evaluations, 1, "at t = {}", s.t0);
+                // PEC: one evaluation, at the predicted point (h L = 0.01 here); PECE, two,
+                // on the first step and every PEC_RECHECK + 1 after.
+                match s.stats.rhs_evaluations - evaluations {
+                    1 => {}
+                    2 => pece += 1,
+                    n => panic!("{n} evaluations at t = {}", s.t0),
+                }
                 first_multistep.get_or_insert(s.t0);
                 if let Some(te) = after_event {
                     if s.t0 > te {
@@ -1276,6 +1413,7 @@ mod tests {
         assert!(after_event.is_none(), "no Adams step after the event");
         // Of the 300 steps, all but the first six after the start and after the event.
         assert!(s.stats.multistep_steps >= 285, "{:?}", s.stats);
+        assert!(pece >= 1 && pece <= s.stats.multistep_steps / (PEC_RECHECK as u64 + 1) + 2, "{pece} PECE steps, {:?}", s.stats);
         assert!((s.y1[0] - 3f64.cos()).abs() < 1e-10 && (s.y1[1] + 3f64.sin()).abs() < 1e-10, "{:?}", s.y1);
         assert!(worst_dense < 1e-10, "dense output error {worst_dense:e}");
         // A snapshot in the middle continues bit for bit (the history is part of it).
@@ -1313,6 +1451,76 @@ mod tests {
         assert_eq!(stats.resteps, 1, "{stats:?}");
     }
 
+    /// y' = -y and y' = -2y: smooth, with derivatives that shrink against the absolute
+    /// tolerance, so that the Adams pair's spacing can double.
+    struct Decay;
+
+    impl System<2> for Decay {
+        type Mode = u32;
+        fn rhs(&self, _t: f64, y: &[f64; 2], _mode: &u32, dy: &mut [f64; 2]) {
+            *dy = [-y[0], -2.0 * y[1]];
+        }
+        fn mode_at(&self, _t: f64, _y: &[f64; 2]) -> u32 {
+            0
+        }
+        fn events(&self, _t: f64, _y: &[f64; 2], _mode: &u32, _g: &mut [f64]) {}
+        fn num_events(&self) -> usize {
+            0
+        }
+        fn switch(&self, _mode: &mut u32, _index: usize, _direction: i8) {}
+    }
+
+    #[test]
+    fn the_adams_pair_starts_at_an_eighth_of_max_step_and_doubles() {
+        // Where DOP853 takes steps of max_step and its estimate says DOPRI5 would not meet
+        // the tolerance there, the pair starts at max_step / 8 from DOP853's dense output,
+        // and doubles its spacing up to max_step as the derivatives decay.
+        let max_step = 0.4;
+        let method = Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step };
+        let run = |until: f64| {
+            let mut s = Stepper::new(&Decay, method, 0.0, [1.0, 1.0]);
+            let mut spacings = Vec::new();
+            while s.t1 < until {
+                let multi = s.stats.multistep_steps;
+                s.step_with(&Decay, 20.0, true).unwrap();
+                if s.stats.multistep_steps > multi {
+                    let h = s.t1 - s.t0;
+                    if spacings.last().is_none_or(|&(last, _): &(f64, u32)| (h - last).abs() > 1e-12) {
+                        spacings.push((h, 0));
+                    }
+                    spacings.last_mut().unwrap().1 += 1;
+                }
+            }
+            (s, spacings)
+        };
+        let (s, spacings) = run(20.0);
+        // Each spacing is max_step / 8 times a power of two, each larger than the last,
+        // the first max_step / 8 and the last max_step.
+        let ratios: Vec<f64> = spacings.iter().map(|&(h, _)| h / (max_step / 8.0)).collect();
+        assert_eq!(ratios.len(), 4, "{spacings:?}");
+        for (r, want) in ratios.iter().zip([1.0, 2.0, 4.0, 8.0]) {
+            assert!((r - want).abs() < 1e-9, "{spacings:?}");
+        }
+        // Doubling needs twelve steps of the old spacing behind (six, after a doubling).
+        assert!(spacings[1..3].iter().all(|&(_, n)| n >= 6), "{spacings:?}");
+        assert!((s.y1[0] - (-20f64).exp()).abs() < 1e-11 && (s.y1[1] - (-40f64).exp()).abs() < 1e-11, "{:?}", s.y1);
+        // h L reaches 0.1 (L = 2): PECE, two evaluations per step, keeps the pair stable.
+        assert!(s.lipschitz > 1.0 && s.lipschitz < 2.5, "{}", s.lipschitz);
+        // A snapshot on the finer spacing continues bit for bit.
+        let (mut a, _) = run(6.0);
+        assert!(a.hist_h < max_step && a.stats.multistep_steps > 0, "{} {:?}", a.hist_h, a.stats);
+        let mut w = crate::model::codec::Writer(Vec::new());
+        a.encode(&mut w, |m, w| w.u32(*m));
+        let bytes = w.0;
+        let mut b = Stepper::<2, u32>::decode(&mut crate::model::codec::Reader::new(&bytes), |r| r.u32()).unwrap();
+        while a.t1 < 20.0 {
+            a.step_with(&Decay, 20.0, true).unwrap();
+            b.step_with(&Decay, 20.0, true).unwrap();
+            assert_eq!((a.t1, a.y1), (b.t1, b.y1));
+        }
+        assert_eq!(a.stats.rhs_evaluations, b.stats.rhs_evaluations);
+    }
+
     #[test]
     fn dopri5_steps_locate_their_events_and_land_on_predicted_ones() {
         // Where the caller allows the cheaper methods (low_order_ok), a DOPRI5 step that
@@ -1326,6 +1534,10 @@ mod tests {
         assert_eq!((s.stats.events, s.stats.resteps, s.stats.low_order_steps, s.stats.rhs_evaluations), (1, 1, 1, 13), "{:?}", s.stats);
         assert!((s.t1 - 0.005).abs() < 1e-15, "{}", s.t1);
         assert!((s.y1[0] - s.t1.cos()).abs() < 1e-13 && (s.y1[1] + s.t1.sin()).abs() < 1e-13, "{:?}", s.y1);
+        // The next step of max_step after an event is DOP853's (f at the event, 12 stages).
+        s.step_with(&sys, 1.0, true).unwrap();
+        assert_eq!((s.stats.low_order_steps, s.stats.rhs_evaluations), (1, 26), "{:?}", s.stats);
+        assert!((s.t1 - 0.015).abs() < 1e-15, "{}", s.t1);
         // A step cut to land on a predicted event, at most half the step wanted, is a
         // DOPRI5 step (from 0.37 to just past 0.373: 0.3 of max_step).
         let sys = Oscillator { level: -2.0, t_event: 0.373 };
