@@ -176,7 +176,9 @@ impl FrontSpeed {
 const CHEB_N: usize = 8;
 /// Mantissa bits kept in a piece key: 2^5 = 32 pieces per octave of distance.
 const KEY_SHIFT: u32 = 52 - 5;
-const SLOTS: usize = 64;
+/// Pieces kept per simulation, by key modulo SLOTS: consecutive keys never collide, and
+/// a vehicle spans a few (0.2 m at 2.5 m is 3 keys). The rest come from the shared map.
+const SLOTS: usize = 16;
 
 /// What a piece interpolates, in this order: travel time, its derivative d/dr, and
 /// Dewey's four parameters (vs, alpha, beta, a).

@@ -481,16 +481,29 @@ impl Model {
     /// Smallest distance of a sphere surface to the charge, negative when a sphere contains it:
     /// (d - R, sphere index).
     pub fn clearance(&self, y: &State) -> (f64, usize) {
-        let Some(blast) = &self.blast else { return (f64::INFINITY, 0) };
-        let k = self.kinematics(y);
+        match self.sphere_distances(y) {
+            Some(d) => self.clearance_from(&d),
+            None => (f64::INFINITY, 0),
+        }
+    }
+
+    /// [`Model::clearance`] from the sphere centres' distances to the charge.
+    pub fn clearance_from(&self, distances: &[f64; 5]) -> (f64, usize) {
         let mut best = (f64::INFINITY, 0);
-        for i in 0..5 {
-            let c = (k.pos[i] - blast.charge).norm() - self.vehicle.radii[i];
+        for (i, d) in distances.iter().enumerate() {
+            let c = d - self.vehicle.radii[i];
             if c < best.0 {
                 best = (c, i);
             }
         }
         best
+    }
+
+    /// The distances of the sphere centres from the charge (None without a blast).
+    pub fn sphere_distances(&self, y: &State) -> Option<[f64; 5]> {
+        let blast = self.blast.as_ref()?;
+        let k = self.kinematics(y);
+        Some(std::array::from_fn(|i| (k.pos[i] - blast.charge).norm()))
     }
 }
 

@@ -194,7 +194,9 @@ pub struct Stepper<const N: usize, M> {
     /// last steps, when they were steps of exactly hist_h in one mode with no event (or,
     /// for hist_h = max_step / FINE_SPLIT, taken from a DOP853 step's dense output); the
     /// first `hist_len` are valid. With f1 they are the Adams pair's history.
+    /// A ring: entry j (newest first) is at (hist_head + j) % HIST_MAX (see `past`).
     hist: [[f64; N]; HIST_MAX],
+    hist_head: usize,
     hist_len: u32,
     hist_h: f64,
     /// The Lipschitz constant seen by the last PECE step of the Adams pair (infinite until
@@ -281,6 +283,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             low_wait: 0,
             low_misses: 0,
             hist: [[0.0; N]; HIST_MAX],
+            hist_head: 0,
             hist_len: 0,
             hist_h: h,
             lipschitz: f64::INFINITY,
@@ -364,8 +367,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.f64(self.hist_h);
         w.f64(self.lipschitz);
         w.u32(self.pec_steps);
-        for row in &self.hist[..self.hist_len as usize] {
-            w.f64s(row);
+        for j in 0..self.hist_len as usize {
+            w.f64s(self.past(j));
         }
         w.u32(self.multi_wait);
         w.u32(self.multi_misses);
@@ -465,7 +468,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_len, hist_h, lipschitz, pec_steps, multi_wait, multi_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_head: 0, hist_len, hist_h, lipschitz, pec_steps, multi_wait, multi_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -822,6 +825,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
     }
 
+    /// Entry j of the Adams pair's history, newest first: f at t1 - (j + 1) hist_h.
+    #[inline]
+    fn past(&self, j: usize) -> &[f64; N] {
+        &self.hist[(self.hist_head + j) % HIST_MAX]
+    }
+
     /// The Adams pair's history at spacing hf (hf <= (t1 - t0) / 6) from the last step's
     /// dense output: f at t1 - j hf, j = 1..6, in the step's mode (the step had no event).
     fn start_fine_history<S: System<N, Mode = M>>(&mut self, sys: &S, hf: f64) {
@@ -832,6 +841,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             let yj = self.dense(tj);
             sys.rhs(tj, &yj, &mode, &mut self.hist[j]);
         }
+        self.hist_head = 0;
         self.stats.rhs_evaluations += (adams::K - 1) as u64;
         self.hist_h = hf;
         self.hist_len = (adams::K - 1) as u32;
@@ -846,9 +856,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             self.dense_pending = false;
             self.dense_ready = true;
         }
-        for j in 0..adams::K - 1 {
-            self.hist[j] = self.hist[2 * j + 1];
-        }
+        let every_other: [[f64; N]; adams::K - 1] = std::array::from_fn(|j| *self.past(2 * j + 1));
+        self.hist[..adams::K - 1].copy_from_slice(&every_other);
+        self.hist_head = 0;
         self.hist_h *= 2.0;
         self.hist_len = (adams::K - 1) as u32;
     }
@@ -985,14 +995,17 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let t = self.t1;
         let y = self.y1;
         // F_j of the formulas: f at t - (j - 1) h for j >= 1 (k0, then the history).
-        let past = |j: usize| if j == 0 { &k0 } else { &self.hist[j - 1] };
+        let past = |j: usize| if j == 0 { &k0 } else { self.past(j - 1) };
+        let mut acc = [0.0; N];
+        for j in 0..adams::K {
+            let f = past(j);
+            for i in 0..N {
+                acc[i] += adams::B[j] * f[i];
+            }
+        }
         let mut y_pred = y;
         for i in 0..N {
-            let mut acc = 0.0;
-            for j in 0..adams::K {
-                acc += adams::B[j] * past(j)[i];
-            }
-            y_pred[i] += h * acc;
+            y_pred[i] += h * acc[i];
         }
         // f and the event functions at the predicted point. In PEC mode that is the step's
         // only evaluation, and that f joins the history in place of f at the corrected
@@ -1005,13 +1018,19 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let mut f_pred = [0.0; N];
         let mut g_new = [f64::NAN; MAX_EVENTS];
         sys.rhs_and_events(t_new, &y_pred, &mode, &mut f_pred, &mut g_new[..sys.num_events()]);
+        let mut acc = [0.0; N];
+        for i in 0..N {
+            acc[i] = adams::M[0] * f_pred[i];
+        }
+        for j in 1..adams::K {
+            let f = past(j - 1);
+            for i in 0..N {
+                acc[i] += adams::M[j] * f[i];
+            }
+        }
         let mut y_new = y;
         for i in 0..N {
-            let mut acc = adams::M[0] * f_pred[i];
-            for j in 1..adams::K {
-                acc += adams::M[j] * past(j - 1)[i];
-            }
-            y_new[i] += h * acc;
+            y_new[i] += h * acc[i];
         }
         self.stats.rhs_evaluations += 1;
         // Milne's estimate of the corrector's error, MILNE (y_c - y_p), is checked, and then
@@ -1075,12 +1094,18 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn build_multistep_dense(&mut self) {
         let h = self.h_dense;
         for r in 0..7 {
+            let mut acc = [0.0; N];
             for i in 0..N {
-                let mut acc = adams::DENSE[0][r] * self.k_pending[0][i];
-                for j in 1..adams::K {
-                    acc += adams::DENSE[j][r] * self.hist[j - 1][i];
+                acc[i] = adams::DENSE[0][r] * self.k_pending[0][i];
+            }
+            for j in 1..adams::K {
+                let f = self.past(j - 1);
+                for i in 0..N {
+                    acc[i] += adams::DENSE[j][r] * f[i];
                 }
-                self.cont[r][i] = h * acc;
+            }
+            for i in 0..N {
+                self.cont[r][i] = h * acc[i];
             }
         }
         for i in 0..N {
@@ -1102,8 +1127,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     self.hist_h = h;
                     self.hist_len = 0;
                 }
-                self.hist.copy_within(0..HIST_MAX - 1, 1);
-                self.hist[0] = self.f1;
+                self.hist_head = (self.hist_head + HIST_MAX - 1) % HIST_MAX;
+                self.hist[self.hist_head] = self.f1;
                 self.hist_len = (self.hist_len + 1).min(HIST_MAX as u32);
             }
             _ => self.hist_len = 0,

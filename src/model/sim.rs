@@ -363,13 +363,17 @@ impl Simulation {
                 self.failed = true;
                 return Err(ModelError::NonFinite { time: self.stepper.t0 });
             }
-            let (clearance, sphere) = self.model.clearance(&y1);
+            // (One pass over the spheres for the clearance and the validity checks.)
+            let distances = self.model.sphere_distances(&y1);
+            let (clearance, sphere) = distances.map_or((f64::INFINITY, 0), |d| self.model.clearance_from(&d));
             if clearance <= 0.0 {
                 self.failed = true;
                 let radius = self.model.vehicle.radii[sphere];
                 return Err(ModelError::InsideCharge { sphere: SPHERE_NAMES[sphere], distance: clearance + radius, radius, time: self.stepper.t1 });
             }
-            self.check_validity_during_run();
+            if let Some(d) = distances {
+                self.check_validity_during_run(&d);
+            }
         }
         self.update_peaks(target.min(self.stepper.t1));
         if target != self.stepper.t1 {
@@ -621,20 +625,19 @@ impl Simulation {
         self.check_scaled_distance(s, "initial position of G", t);
     }
 
-    fn check_validity_during_run(&mut self) {
+    /// The validity checks at the stepper's t1, from the sphere centres' distances to the
+    /// charge there.
+    fn check_validity_during_run(&mut self, distances: &[f64; 5]) {
         let Some(blast) = &self.model.blast else { return };
         if self.warned == WARN_SADOVSKIY | WARN_DEWEY | WARN_MACH {
             return;
         }
-        let k = self.model.kinematics(&self.stepper.y1);
         let mode = self.stepper.mode;
         let w13 = blast.w13;
-        let charge = blast.charge;
         let t = self.stepper.t1;
         for i in 0..5 {
             if mode.phase[i] != Phase::Ahead {
-                let s = (k.pos[i] - charge).norm() / w13;
-                self.check_scaled_distance(s, SPHERE_NAMES[i], t);
+                self.check_scaled_distance(distances[i] / w13, SPHERE_NAMES[i], t);
             }
         }
     }
