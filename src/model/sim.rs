@@ -506,7 +506,10 @@ impl Simulation {
                 };
                 let interior = i > 0 && i < SAMPLES;
                 if c >= l && c >= r && c > 0.0 && c >= 0.5 * running[which] && (interior || end_inside()) {
-                    let (t, v) = brent_max(|t| pick(eval(t)), ts[lo], ts[hi]);
+                    // An interior sample starts the search with its neighbours: the first
+                    // step is the parabola through the three.
+                    let start = interior.then(|| [(ts[lo], l), (ts[i], c), (ts[hi], r)]);
+                    let (t, v) = brent_max(|t| pick(eval(t)), ts[lo], ts[hi], start);
                     let list = if which == 0 { &mut scan.force } else { &mut scan.moment };
                     list[i] = (t, v);
                 }
@@ -872,16 +875,32 @@ impl StepMaxima {
 /// maximum (the default force peak, 1.3e-4 lower 1 us either side, i.e. f''/f of about
 /// 2.6e8 s^-2) searched on a bracket of at most 2.5e-4 s is missed by at most
 /// 2.5e-10 s in time, 1e-11 relative in value.
-fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
+///
+/// `start`, three known (time, value) points (the bracket's ends and an interior point
+/// at least as large as both), starts the search from them; otherwise it starts at the
+/// golden-section point.
+fn brent_max(f: impl Fn(f64) -> f64, a: f64, b: f64, start: Option<[(f64, f64); 3]>) -> (f64, f64) {
     let g = 0.5 * (3.0 - 5f64.sqrt());
     let (mut a, mut b) = (a, b);
     let tol = 1e-6 * (b - a);
-    let mut x = a + g * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = -f(x);
-    let (mut fw, mut fv) = (fx, fx);
+    let (mut x, mut fx, mut w, mut fw, mut v, mut fv, mut e);
+    match start {
+        Some([lo, mid, hi]) => {
+            // x the best point, w the next best, v the other (values negated: Brent
+            // minimises); e the bracket, so that the first parabolic step is allowed.
+            let (second, third) = if lo.1 >= hi.1 { (lo, hi) } else { (hi, lo) };
+            (x, fx, w, fw, v, fv) = (mid.0, -mid.1, second.0, -second.1, third.0, -third.1);
+            e = b - a;
+        }
+        None => {
+            x = a + g * (b - a);
+            fx = -f(x);
+            (w, fw, v, fv) = (x, fx, x, fx);
+            e = 0.0;
+        }
+    }
     let mut best = (x, -fx);
-    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    let mut d: f64 = 0.0;
     for _ in 0..100 {
         let m = 0.5 * (a + b);
         if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
@@ -1121,4 +1140,37 @@ pub fn decode_parameters(bytes: &[u8]) -> Result<(Parameters, usize), ModelError
     // Bits, not values: a NaN parameter (refused later by validation) must not trip this.
     debug_assert!(real_fields(&p).iter().zip(v.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
     Ok((p, r.position()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::brent_max;
+    use std::cell::Cell;
+
+    #[test]
+    fn brent_finds_a_sharp_maximum_and_a_warm_start_saves_evaluations() {
+        // The shape of the default force peak: f''/f of about 2.6e8 s^-2 (1.3e-4 lower
+        // 1 us either side), on a bracket of two sample spacings of a 70-us step.
+        let (peak, at) = (3328.69, 5.0703e-3);
+        let calls = Cell::new(0);
+        let f = |t: f64| {
+            calls.set(calls.get() + 1);
+            peak * (-1.3e8 * (t - at).powi(2)).exp()
+        };
+        let (a, b) = (5.0550e-3, 5.0725e-3);
+        let (t_cold, v_cold) = brent_max(f, a, b, None);
+        let cold = calls.replace(0);
+        // (The sample nearest the maximum, at least as large as both ends.)
+        let mid = at - 1.5e-6;
+        let start = [(a, f(a)), (mid, f(mid)), (b, f(b))];
+        assert!(start[1].1 >= start[0].1 && start[1].1 >= start[2].1);
+        calls.set(0);
+        let (t_warm, v_warm) = brent_max(f, a, b, Some(start));
+        let warm = calls.get();
+        for (t, v) in [(t_cold, v_cold), (t_warm, v_warm)] {
+            assert!(((v - peak) / peak).abs() < 1e-11, "{v} at {t}");
+            assert!((t - at).abs() < 1e-9, "{t}");
+        }
+        assert!(warm < cold, "warm start {warm} evaluations, cold {cold}");
+    }
 }
