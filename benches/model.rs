@@ -50,10 +50,11 @@ fn main() {
     let p = Parameters::default();
 
     // One 90-ms default scenario: one communication step of 90 ms, and 900 steps of 0.1 ms.
-    let t_scenario = time_it(runs, 4, || {
+    // (101 batches: a median over some 0.2 s, not over one 50-ms burst of the machine.)
+    let t_scenario = time_it(101, 4, || {
         black_box(scenario(black_box(&p), 0.09));
     });
-    let t_scenario_900 = time_it(runs, 4, || {
+    let t_scenario_900 = time_it(101, 4, || {
         black_box(scenario(black_box(&p), 1e-4));
     });
     let stats = {

@@ -102,6 +102,40 @@ impl Blast {
     }
 }
 
+/// Relative change of every sphere's distance to the charge within which a certifiable
+/// [`DecayBound`] holds, to a factor [`CERT_FACTOR`].
+pub const CERT_EPS: f64 = 3e-3;
+/// The factor: see [`DecayBound::certifiable`].
+pub const CERT_FACTOR: f64 = 1.5;
+const CERT_MAX_KAPPA: f64 = 3.0;
+const CERT_MAX_EXPONENT: f64 = 10.0;
+
+/// Bounds of |blast force| and |blast moment| over all later times for the present
+/// geometry ([`Model::decaying_blast_bounds`]).
+#[derive(Debug, Clone, Copy)]
+pub struct DecayBound {
+    pub force: f64,
+    pub moment: f64,
+    /// The moment bound without the rotors' cancellation: sum_i |F_i| |r_i|.
+    pub plain_moment: f64,
+    /// Whether `force` and `plain_moment` times CERT_FACTOR bound the same quantities at
+    /// any later time for every geometry whose sphere distances d_i' lie within CERT_EPS
+    /// (relative) of these d_i (all spheres still passed). Per sphere, |F_i| =
+    /// 2 pi R^2 Ps(d) J(s0, kappa), with J(s) = max over u >= s of |I(u)|:
+    /// - Ps (Sadovskiy: positive terms in 1/d, 1/d^2, 1/d^3; or constant) grows at most
+    ///   by (1 - eps)^-3 < 1.01;
+    /// - later times only raise s0 = (t - t_a(d)) / tau(d); the distance moves it by at
+    ///   most eps (d / (c_inf tau) + s0) (|dt_a/dd| <= 1 / c_inf; tau constant or
+    ///   proportional to sqrt(d)), required below 0.1 here; past s* = 1 - alpha / A,
+    ///   J(s) = 2 e^(-s) |A| (s - s_z) with s_z = s* - 1, so J(s - 0.1) <= e^0.1 J(s);
+    /// - kappa = R / (c tau) moves by at most (|b| + 1/2) eps <= 3.2 % relative (front
+    ///   exponent |b| <= 10); d ln|A| / d ln kappa <= 1 + kappa and |d s_z / d kappa| <= 1,
+    ///   so for kappa <= 3, |A| changes by at most 13.4 % and s_z by at most 0.095, and
+    ///   with s0 at least 0.2 past s* the factor (s - s_z) by at most 8.7 %.
+    /// The product is below 1.01 x 1.106 x 1.134 x 1.087 < 1.38 < CERT_FACTOR.
+    pub certifiable: bool,
+}
+
 /// Per-sphere modes, frozen within an integration step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Mode {
@@ -381,16 +415,24 @@ impl Model {
     /// maximum there counts: the bound is then 0. The refined bound is worked out only
     /// where the plain one is above `moment_limit` (the caller's threshold).
     pub fn decaying_blast_bounds(&self, t: f64, y: &State, mode: &Mode, moment_limit: f64) -> Option<(f64, f64)> {
+        self.decaying_blast_bounds_detail(t, y, &self.kinematics(y), mode, moment_limit).map(|b| (b.force, b.moment))
+    }
+
+    /// [`Model::decaying_blast_bounds`] on the state's kinematics `k`, with the plain
+    /// moment bound (no cancellation) and whether the bound may be carried to nearby
+    /// geometry ([`DecayBound::certifiable`]).
+    pub fn decaying_blast_bounds_detail(&self, t: f64, y: &State, k: &Kinematics, mode: &Mode, moment_limit: f64) -> Option<DecayBound> {
         let blast = self.blast.as_ref()?;
         if blast.geometry != WaveGeometry::Planar || mode.phase.iter().any(|p| *p != Phase::Passed) {
             return None;
         }
-        let k = self.kinematics(y);
         let dvec = Vector3::new(y[0], y[1], y[2]) - blast.charge;
         let (mut f, mut m) = (0.0, 0.0);
         let (mut pv, mut qv) = (Vector3::zeros(), Vector3::zeros());
         let mut terms = [(0.0, 0.0, 0.0, 0.0); 5];
         let mut rate = f64::INFINITY;
+        let front = &blast.arrival.front;
+        let mut certifiable = front.b.abs() <= CERT_MAX_EXPONENT;
         for i in 0..5 {
             let d = (k.pos[i] - blast.charge).norm();
             let b = blast.centre(d);
@@ -402,6 +444,10 @@ impl Model {
             }
             let scale = 2.0 * std::f64::consts::PI * radius * radius * b.ps;
             let (alpha, a) = sphere::planar_passed_coefficients(kappa);
+            // See DecayBound::certifiable: s0 shifted by at most `shift` stays 0.2 past the
+            // local maximum s* = 1 - alpha / A of |I|.
+            let shift = 1.01 * CERT_EPS * (d * b.inv_tau / front.c_inf + s0);
+            certifiable &= kappa <= CERT_MAX_KAPPA && shift <= 0.1 && s0 - shift >= 1.2 - alpha / a;
             let e0 = (-s0).exp();
             let fi = scale * sphere::planar_passed_bound_with(s0, alpha, a, e0);
             f += fi;
@@ -417,8 +463,9 @@ impl Model {
                 rate = rate.min(b.inv_tau);
             }
         }
+        let plain_moment = m;
         if m <= moment_limit {
-            return Some((f, m));
+            return Some(DecayBound { force: f, moment: m, plain_moment, certifiable });
         }
         let (mut a1, mut a2, mut gross) = (qv.norm(), 0.0, 0.0);
         for &(p, q, v, inv_tau) in &terms[1..] {
@@ -429,7 +476,7 @@ impl Model {
         }
         let refined = sphere::decaying_quadratic_max(rate, pv.norm(), a1, a2);
         let m = if refined <= 1e-12 * gross { 0.0 } else { m.min(refined) };
-        Some((f, m))
+        Some(DecayBound { force: f, moment: m, plain_moment, certifiable })
     }
 
     /// One event function (for the root finder): computes only sphere `index / 4`.
@@ -501,8 +548,12 @@ impl Model {
 
     /// The distances of the sphere centres from the charge (None without a blast).
     pub fn sphere_distances(&self, y: &State) -> Option<[f64; 5]> {
+        self.sphere_distances_from(&self.kinematics(y))
+    }
+
+    /// [`Model::sphere_distances`] from the state's kinematics.
+    pub fn sphere_distances_from(&self, k: &Kinematics) -> Option<[f64; 5]> {
         let blast = self.blast.as_ref()?;
-        let k = self.kinematics(y);
         Some(std::array::from_fn(|i| (k.pos[i] - blast.charge).norm()))
     }
 }
@@ -643,6 +694,61 @@ mod tests {
         let (bf, bm) = m.decaying_blast_bounds(t, &y, &mode, 0.0).unwrap();
         assert!(bf > 10.0, "the force is not small: {bf}");
         assert_eq!(bm, 0.0, "the moment is round-off there");
+    }
+
+    #[test]
+    fn a_certifiable_bound_covers_nearby_geometry_and_later_times() {
+        // DecayBound::certifiable: within CERT_EPS of every sphere distance, at any later
+        // time, the bounds stay below CERT_FACTOR times the certified ones. Checked on
+        // moves of G (the worst: straight away from the charge, which delays the arrival
+        // and lengthens tau) and small rotations, for a near and a far stand-off, the
+        // default law and the constant one.
+        let near = Parameters { initial_x: 1.5, initial_y: 1.0, initial_z: -1.5, ..Parameters::default() };
+        let far = Parameters { initial_x: 12.0, initial_y: -5.0, initial_z: 6.0, ..Parameters::default() };
+        let constant = Parameters { blast_model: crate::model::params::BlastModel::Constant, ..Parameters::default() };
+        let mut certified = 0;
+        for p in [Parameters::default(), near, far, constant] {
+            let m = Model::new(&p);
+            let blast = m.blast.as_ref().unwrap();
+            let y = initial_state(&p);
+            let g = Vector3::new(y[0], y[1], y[2]);
+            let t_a = blast.arrival.at((g - blast.charge).norm());
+            let away = (g - blast.charge).normalize();
+            for j in 0..30 {
+                let t = t_a + 5e-3 + 1e-3 * j as f64;
+                let mode = m.mode_at(t, &y);
+                let k = m.kinematics(&y);
+                let Some(b) = m.decaying_blast_bounds_detail(t, &y, &k, &mode, f64::INFINITY) else { continue };
+                if !b.certifiable {
+                    continue;
+                }
+                certified += 1;
+                let d = m.sphere_distances(&y).unwrap();
+                let reach = CERT_EPS * d.iter().cloned().fold(f64::INFINITY, f64::min);
+                let mut worst: f64 = 0.0;
+                for l in 0..60 {
+                    let mut y2 = y;
+                    // G moved by up to the reach (mostly away from the charge), the attitude
+                    // turned by a little (spheres 0.1 reach aside at most), time on by 0-40 ms.
+                    let u = l as f64 / 60.0;
+                    let dir = (away * (1.0 - 0.4 * (l % 3) as f64) + Vector3::new((7.0 * u).sin(), (11.0 * u).cos(), 0.3) * (0.3 * (l % 2) as f64)).normalize();
+                    let step = dir * (0.85 * reach);
+                    y2[0] += step.x;
+                    y2[1] += step.y;
+                    y2[2] += step.z;
+                    y2[6..10].copy_from_slice(&quaternion_from_euler(0.1 * reach * u, -0.1 * reach * u, 0.0));
+                    let d2 = m.sphere_distances(&y2).unwrap();
+                    assert!(d2.iter().zip(&d).all(|(a, c)| (a - c).abs() <= CERT_EPS * c), "the move stays within the certificate: {d:?} {d2:?}");
+                    let t2 = t + 4e-2 * u;
+                    let mode2 = m.mode_at(t2, &y2);
+                    let b2 = m.decaying_blast_bounds_detail(t2, &y2, &m.kinematics(&y2), &mode2, f64::INFINITY).unwrap();
+                    worst = worst.max(b2.force / b.force).max(b2.plain_moment / b.plain_moment);
+                }
+                // (In fact they grow by far less than the derivation allows.)
+                assert!(worst <= CERT_FACTOR && worst < 1.1, "t = {t}: bounds grew {worst}x");
+            }
+        }
+        assert!(certified > 60, "only {certified} certifiable bounds");
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use super::blast::{DeweyParams, DEWEY_MACH_SPEED, DEWEY_RANGE, SADOVSKIY_RANGE};
 use super::codec::{Reader, Writer};
-use super::dynamics::{self, Loads, Mode, Model, State, N, NE};
+use super::dynamics::{self, Loads, Mode, Model, State, CERT_EPS, CERT_FACTOR, N, NE};
 use super::integrator::{Method, StepError, Stepper, System};
 use super::params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel};
 use super::sphere::Phase;
@@ -166,6 +166,11 @@ pub struct Simulation {
     /// serialized: Dewey's peak wind falls with the distance, so no sphere farther out
     /// needs the fit again).
     subsonic_from: f64,
+    /// A certificate that the blast loads stay below half the running peaks: the time
+    /// and the sphere distances of a certifiable bound below 1 / (2 CERT_FACTOR) of the
+    /// peaks (a cache, not serialized: where it holds, the bound computed anew would
+    /// say the same, so no decision depends on it).
+    quiet_certificate: Cell<Option<(f64, [f64; 5])>>,
     pending_warnings: Vec<String>,
     /// Outputs at `time`, computed on first request (hosts read them one by one).
     outputs_cache: Cell<Option<Outputs>>,
@@ -235,6 +240,7 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned: 0,
             subsonic_from: f64::INFINITY,
+            quiet_certificate: Cell::new(None),
             pending_warnings: notes,
             outputs_cache: Cell::new(None),
         };
@@ -427,12 +433,30 @@ impl Simulation {
 
     /// Whether, far into the decay, no maximum from (t, y) on can reach half the running
     /// peaks ([`Model::decaying_blast_bounds`]).
+    ///
+    /// Once a bound is certifiable ([`DecayBound::certifiable`]) and below
+    /// 1 / (2 CERT_FACTOR) of the peaks, later states whose sphere distances stay within
+    /// CERT_EPS of its own (every sphere passed) need no bound: theirs is below
+    /// CERT_FACTOR times it, i.e. below half the peaks (which only grow). After the pulse
+    /// that spares the bound on most steps (the vehicle moves some millimetres per ms).
     fn decayed_below_peaks(&self, t: f64, y: &State, mode: &Mode) -> bool {
-        let half_moment = 0.5 * self.peak_moment;
-        match self.model.decaying_blast_bounds(t, y, mode, half_moment) {
-            Some((bf, bm)) => bf <= 0.5 * self.peak_force && bm <= half_moment,
-            None => false,
+        if !mode.phase.iter().all(|p| *p == Phase::Passed) {
+            return false;
         }
+        let k = self.model.kinematics(y);
+        let Some(d) = self.model.sphere_distances_from(&k) else { return false };
+        if let Some((t_c, d_c)) = self.quiet_certificate.get() {
+            if t >= t_c && d.iter().zip(&d_c).all(|(d, c)| (d - c).abs() <= CERT_EPS * c) {
+                return true;
+            }
+        }
+        let half_moment = 0.5 * self.peak_moment;
+        let Some(b) = self.model.decaying_blast_bounds_detail(t, y, &k, mode, half_moment) else { return false };
+        let limit = 0.5 / CERT_FACTOR;
+        if b.certifiable && b.force <= limit * self.peak_force && b.plain_moment <= limit * self.peak_moment {
+            self.quiet_certificate.set(Some((t, d)));
+        }
+        b.force <= 0.5 * self.peak_force && b.moment <= half_moment
     }
 
     /// Find the local maxima of |blast force| and |blast moment| on the current internal
@@ -774,6 +798,7 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned,
             subsonic_from: f64::INFINITY,
+            quiet_certificate: Cell::new(None),
             pending_warnings,
             outputs_cache: Cell::new(None),
         };
