@@ -873,16 +873,14 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         let mut first = f64::INFINITY;
         for i in 0..ne {
+            if self.fired_at_t1 & (1 << i) != 0 {
+                continue;
+            }
             let (a, b) = (self.g0[i], self.g1[i]);
-            if self.fired_at_t1 & (1 << i) != 0 || !a.is_finite() || !b.is_finite() || b == 0.0 {
-                continue;
-            }
-            let slope = (b - a) / dt;
-            // Heading for zero.
-            if slope == 0.0 || (slope > 0.0) == (b > 0.0) {
-                continue;
-            }
-            let tc = self.t1 - b / slope;
+            let tc = self.t1 - b / ((b - a) / dt);
+            // Only a function heading for zero has tc after t1: one moving away from it, a
+            // flat one (tc infinite), one at zero (tc = t1) and a NaN or infinite value
+            // (tc NaN or t1) all fail the test without a branch of their own.
             if tc > self.t1 && tc < first {
                 first = tc;
             }
