@@ -569,14 +569,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         *k0 = self.f1;
     }
 
-    /// The first stage of a Runge-Kutta step: f(t1, y1), evaluated anew where f1 is the
-    /// Adams pair's derivative at its predicted state.
-    fn runge_kutta_first_stage<S: System<N, Mode = M>>(&mut self, sys: &S, k0: &mut [f64; N]) {
-        if self.f1_predicted {
-            self.f1_ready = false;
-            self.first_stage(sys, k0);
-        }
-    }
 
     /// Build the dense output of the step from (t, y) with length h and stages k
     /// (k[12] = f(t+h, y_new)).
@@ -681,16 +673,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             if let Some(tc) = crossing {
                 let to_event = (tc - t) * (1.0 + LAND_PAST);
                 let low = low_order_ok && !low_tried;
-                if to_event < h && to_event > EVENT_EDGE * h {
+                if to_event < h && (to_event > EVENT_EDGE * h || (low && to_event > TINY_LANDING * h)) {
                     h = to_event;
                     try_multi = false;
+                    // (Near the start h is at most EVENT_EDGE of `wanted`.)
                     landing = low && h <= LANDING_LOW_ORDER * wanted;
                     try_low = landing;
-                } else if to_event < h && to_event > TINY_LANDING * h && low {
-                    h = to_event;
-                    try_multi = false;
-                    landing = true;
-                    try_low = true;
                 }
             }
             let remaining = t_limit - t;
@@ -724,9 +712,11 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     }
                 }
             }
-            // A Runge-Kutta method takes the step.
+            // A Runge-Kutta method takes the step: its first stage is f(t1, y1), evaluated
+            // anew where f1 is the Adams pair's derivative at its predicted state.
             if self.f1_predicted {
-                self.runge_kutta_first_stage(sys, &mut k0);
+                self.f1_ready = false;
+                self.first_stage(sys, &mut k0);
                 k[0] = k0;
             }
             if try_low {
@@ -829,6 +819,21 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     #[inline]
     fn past(&self, j: usize) -> &[f64; N] {
         &self.hist[(self.hist_head + j) % HIST_MAX]
+    }
+
+    /// sum over j = 0..K-1 of w(j) F_j, in that order: the Adams formulas' sums, where
+    /// the newest nodes' derivatives F_j are `newest[j]` and the older ones the history
+    /// (F_j = past(j - newest.len())).
+    fn adams_sum(&self, w: impl Fn(usize) -> f64, newest: &[&[f64; N]]) -> [f64; N] {
+        let mut acc = [0.0; N];
+        for j in 0..adams::K {
+            let f = if j < newest.len() { newest[j] } else { self.past(j - newest.len()) };
+            let wj = w(j);
+            for i in 0..N {
+                acc[i] = if j == 0 { wj * f[i] } else { acc[i] + wj * f[i] };
+            }
+        }
+        acc
     }
 
     /// The Adams pair's history at spacing hf (hf <= (t1 - t0) / 6) from the last step's
@@ -992,15 +997,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn try_multistep<S: System<N, Mode = M>>(&mut self, sys: &S, t_new: f64, h: f64, k0: [f64; N], mode: M, rtol: f64, atol: f64) -> Attempt {
         let t = self.t1;
         let y = self.y1;
-        // F_j of the formulas: f at t - (j - 1) h for j >= 1 (k0, then the history).
-        let past = |j: usize| if j == 0 { &k0 } else { self.past(j - 1) };
-        let mut acc = [0.0; N];
-        for j in 0..adams::K {
-            let f = past(j);
-            for i in 0..N {
-                acc[i] += adams::B[j] * f[i];
-            }
-        }
+        // F_j: f at t - j h (k0, then the history).
+        let acc = self.adams_sum(|j| adams::B[j], &[&k0]);
         let mut y_pred = y;
         for i in 0..N {
             y_pred[i] += h * acc[i];
@@ -1016,16 +1014,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let mut f_pred = [0.0; N];
         let mut g_new = [f64::NAN; MAX_EVENTS];
         sys.rhs_and_events(t_new, &y_pred, &mode, &mut f_pred, &mut g_new[..sys.num_events()]);
-        let mut acc = [0.0; N];
-        for i in 0..N {
-            acc[i] = adams::M[0] * f_pred[i];
-        }
-        for j in 1..adams::K {
-            let f = past(j - 1);
-            for i in 0..N {
-                acc[i] += adams::M[j] * f[i];
-            }
-        }
+        // F_j: f at t + h (predicted), then at t - (j - 1) h.
+        let acc = self.adams_sum(|j| adams::M[j], &[&f_pred, &k0]);
         let mut y_new = y;
         for i in 0..N {
             y_new[i] += h * acc[i];
@@ -1092,16 +1082,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn build_multistep_dense(&mut self) {
         let h = self.h_dense;
         for r in 0..7 {
-            let mut acc = [0.0; N];
-            for i in 0..N {
-                acc[i] = adams::DENSE[0][r] * self.k_pending[0][i];
-            }
-            for j in 1..adams::K {
-                let f = self.past(j - 1);
-                for i in 0..N {
-                    acc[i] += adams::DENSE[j][r] * f[i];
-                }
-            }
+            // (The history now starts at t0: the step's k0.)
+            let acc = self.adams_sum(|j| adams::DENSE[j][r], &[&self.k_pending[0]]);
             for i in 0..N {
                 self.cont[r][i] = h * acc[i];
             }
