@@ -182,6 +182,10 @@ pub struct Stepper<const N: usize, M> {
     h: f64,
     /// Event values at t0 (NaN where unknown), for predicting the next crossing.
     g0: [f64; MAX_EVENTS],
+    /// Event values at tm, the start of the step before (NaN where unknown): with g0 and
+    /// g1 the parabola of the prediction.
+    gm: [f64; MAX_EVENTS],
+    tm: f64,
     /// Event values at t1 and which events fired at t1.
     g1: [f64; MAX_EVENTS],
     fired_at_t1: u32,
@@ -277,6 +281,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             f1_predicted: false,
             h,
             g0: [f64::NAN; MAX_EVENTS],
+            gm: [f64::NAN; MAX_EVENTS],
+            tm: 0.0,
             g1: [f64::NAN; MAX_EVENTS],
             fired_at_t1: 0,
             fired_sign: 0,
@@ -314,6 +320,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.f1_ready = false;
         self.fired_at_t1 = 0;
         self.g0 = [f64::NAN; MAX_EVENTS];
+        self.gm = [f64::NAN; MAX_EVENTS];
         self.hist_len = 0;
         self.refresh_events(sys);
     }
@@ -358,6 +365,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         w.bool(self.f1_predicted);
         w.f64(self.h);
         w.f64s(&self.g0);
+        w.f64s(&self.gm);
+        w.f64(self.tm);
         w.f64s(&self.g1);
         w.u32(self.fired_at_t1);
         w.u32(self.fired_sign);
@@ -420,6 +429,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let f1_predicted = r.bool()?;
         let h = r.f64()?;
         let g0 = r.f64_array::<MAX_EVENTS>()?;
+        let gm = r.f64_array::<MAX_EVENTS>()?;
+        let tm = r.f64()?;
         let g1 = r.f64_array::<MAX_EVENTS>()?;
         let fired_at_t1 = r.u32()?;
         let fired_sign = r.u32()?;
@@ -458,7 +469,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             return Err("integrator times or step out of range".into());
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && hist.iter().all(|row| finite(row)) && g0.iter().chain(&g1).all(|g| !g.is_infinite())) {
+        if !(finite(&y0) && finite(&y1) && finite(&f1) && cont.iter().all(|row| finite(row)) && k_pending.iter().all(|row| finite(row)) && finite(&y_pending) && hist.iter().all(|row| finite(row)) && g0.iter().chain(&gm).chain(&g1).all(|g| !g.is_infinite()) && tm.is_finite()) {
             return Err("non-finite integrator state".into());
         }
         // The dense output's step h_dense was the step taken; t1 - t0 is that step after
@@ -468,7 +479,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         if (dense_ready || dense_pending) && !(h_dense.is_finite() && h_dense > 0.0 && h_dense >= (t1 - t0) * (1.0 - 1e-12) - rounding) {
             return Err("dense output inconsistent with its step".into());
         }
-        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_head: 0, hist_len, hist_h, lipschitz, pec_steps, multi_wait, multi_misses, stats })
+        Ok(Stepper { method, t0, y0, t1, y1, step_mode, mode, h_dense, cont, dense_ready, k_pending, y_pending, dense_pending, pending_multistep, f1, f1_ready, f1_predicted, h, g0, gm, tm, g1, fired_at_t1, fired_sign, low_wait, low_misses, hist, hist_head: 0, hist_len, hist_h, lipschitz, pec_steps, multi_wait, multi_misses, stats })
     }
 
     /// The state at t in [t0, t1] (t1 itself exactly). Inside a step whose dense output is
@@ -639,7 +650,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.first_stage(sys, &mut k0);
         k[0] = k0;
         let mut rejected_before = false;
-        let crossing = self.predicted_crossing(sys.num_events());
+        let crossing = self.predicted_crossing(sys.num_events(), self.h.min(max_step));
         // The 5th-order pair only where the step size controller asks for max_step or
         // more, i.e. DOP853 would take max_step with error to spare.
         let mut try_low = low_order_ok && self.h >= max_step;
@@ -868,24 +879,46 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         self.hist_len = (adams::K - 1) as u32;
     }
 
-    /// The earliest time after t1 at which an event function is predicted to change sign:
-    /// the secant through its values at t0 and t1 (the event functions are smooth within
-    /// a mode, most of them nearly linear in t).
-    fn predicted_crossing(&self, ne: usize) -> Option<f64> {
+    /// The earliest time in (t1, t1 + horizon) at which an event function is predicted to
+    /// change sign: the root of the parabola through its values at tm, t0 and t1, or of the
+    /// secant through the last two where the first is unknown (the event functions are
+    /// smooth within a mode, most of them nearly linear in t). The parabola sees what the
+    /// secant cannot: the drag kinks' functions (v - w) . e approach zero ever more slowly
+    /// as the wind decays, and the secant's prediction fell short of them by 0.4-5 %, each
+    /// shortfall a landing step that found nothing.
+    fn predicted_crossing(&self, ne: usize, horizon: f64) -> Option<f64> {
         let dt = self.t1 - self.t0;
         if dt <= 0.0 {
             return None;
         }
+        let dtm = self.t1 - self.tm;
+        let with_parabola = dtm > dt;
+        let (inv_dt, inv_before, inv_dtm) = (1.0 / dt, 1.0 / (dtm - dt), 1.0 / dtm);
         let mut first = f64::INFINITY;
         for i in 0..ne {
-            if self.fired_at_t1 & (1 << i) != 0 {
+            let (gm, a, b) = (self.gm[i], self.g0[i], self.g1[i]);
+            // Only a function heading for zero over the last step (most are moving away
+            // from it: the fronts' functions once they have fired), and not fired at t1;
+            // a NaN value fails the test too.
+            if !(b * (b - a) < 0.0) || self.fired_at_t1 & (1 << i) != 0 {
                 continue;
             }
-            let (a, b) = (self.g0[i], self.g1[i]);
-            let tc = self.t1 - b / ((b - a) / dt);
-            // Only a function heading for zero has tc after t1: one moving away from it, a
-            // flat one (tc infinite), one at zero (tc = t1) and a NaN or infinite value
-            // (tc NaN or t1) all fail the test without a branch of their own.
+            // b + s u + c u^2 in u = t - t1 (c = 0: the secant).
+            let d1 = (b - a) * inv_dt;
+            let c = if with_parabola && gm.is_finite() { (d1 - (a - gm) * inv_before) * inv_dtm } else { 0.0 };
+            let s = d1 + c * dt;
+            // No root within the horizon unless |b| <= |s| H + |c| H^2 (this also passes
+            // over a NaN gm without a branch of its own).
+            if !(b.abs() <= (s.abs() + c.abs() * horizon) * horizon) {
+                continue;
+            }
+            // The first root after t1 (none where the parabola turns before reaching zero:
+            // NaN; the stable pair of formulas, u2 the secant's root where c = 0).
+            let q = -0.5 * (s + (s * s - 4.0 * b * c).sqrt().copysign(s));
+            let (u1, u2) = (q / c, b / q);
+            let u = if u1 > 0.0 && (u1 < u2 || !(u2 > 0.0)) { u1 } else { u2 };
+            let tc = self.t1 + u;
+            // (A parabola at zero at t1 or turning before zero fails this: tc = t1 or NaN.)
             if tc > self.t1 && tc < first {
                 first = tc;
             }
@@ -1113,6 +1146,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             _ => self.hist_len = 0,
         }
+        self.tm = self.t0;
+        self.gm = self.g0;
         self.t0 = t;
         self.y0 = y;
         self.step_mode = mode;
@@ -1200,6 +1235,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         // DOPRI5's own estimate passed a 1-ms step that made the grid's largest yaw-rate
         // error (1.4e-10 rad/s at d0 = 5 m, case 3; DOP853 takes 0.16-0.58 ms steps there).
         self.low_wait = self.low_wait.max(1);
+        self.tm = self.t0;
+        self.gm = self.g0;
         self.t0 = t_start;
         self.y0 = y_start;
         self.step_mode = mode;
@@ -1362,13 +1399,45 @@ mod tests {
         }
         assert!((events[0].0 - 0.37).abs() < 1e-15);
         assert!((events[1].0 - 0.3f64.acos()).abs() < 1e-14, "{}", events[1].0);
-        // The secant through the last two steps misses cos t = 0.3 by more than the
-        // landing margin (0.05 s steps on its curvature): that step is taken again.
-        assert_eq!(stats.resteps, 1, "{stats:?}");
-        // The event linear in t is predicted exactly and landed on: no step taken twice.
+        // Both are predicted within the landing margin (the one linear in t exactly, cos t =
+        // 0.3 by the parabola through the last three steps' values) and landed on: no step
+        // is taken twice. (The secant through two missed cos t = 0.3 on 0.05-s steps, and
+        // that step was taken again.)
+        assert_eq!(stats.resteps, 0, "{stats:?}");
         let (events, stats) = run(&Oscillator { level: -2.0, t_event: 0.37 }, 0.05, 2.0);
         assert_eq!(events.len(), 1);
         assert_eq!(stats.resteps, 0, "{stats:?}");
+    }
+
+    #[test]
+    fn crossings_are_predicted_by_the_parabola_through_three_steps() {
+        let sys = Oscillator { level: -2.0, t_event: 10.0 };
+        let mut s = Stepper::new(&sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.1 }, 0.0, [1.0, 0.0]);
+        let at = |s: &mut Stepper<2, u32>, g: &dyn Fn(f64) -> f64, tm: f64, t0: f64, t1: f64| {
+            (s.tm, s.t0, s.t1) = (tm, t0, t1);
+            s.gm[0] = g(tm);
+            s.g0[0] = g(t0);
+            s.g1[0] = g(t1);
+            s.fired_at_t1 = 0;
+            s.predicted_crossing(1, 1.0)
+        };
+        // g = (t - 1)^2 - 0.01, from unequal steps: the parabola is g itself, root 0.9.
+        // (The secant through the last two points says 0.814.)
+        let tc = at(&mut s, &|t| (t - 1.0).powi(2) - 0.01, 0.4, 0.6, 0.7).unwrap();
+        assert!((tc - 0.9).abs() < 1e-13, "{tc}");
+        // Falling towards zero but turning before it: no crossing.
+        assert_eq!(at(&mut s, &|t| (t - 1.0).powi(2) + 0.01, 0.4, 0.6, 0.7), None);
+        // Linear: the secant's root; moving away: none.
+        let tc = at(&mut s, &|t| 0.5 - t, 0.0, 0.1, 0.3).unwrap();
+        assert!((tc - 0.5).abs() < 1e-15, "{tc}");
+        // Only within the horizon (the longest step the caller may take): the root is 0.2
+        // after t1.
+        assert_eq!(s.predicted_crossing(1, 0.19), None);
+        assert!(s.predicted_crossing(1, 0.21).is_some());
+        assert_eq!(at(&mut s, &|t| t + 0.5, 0.0, 0.1, 0.3), None);
+        // Without the value before (NaN), the secant: through t0 and t1 of the parabola.
+        let tc = at(&mut s, &|t| if t < 0.5 { f64::NAN } else { (t - 1.0).powi(2) - 0.01 }, 0.4, 0.6, 0.7).unwrap();
+        assert!((tc - (0.7 + 0.08 / 0.7)).abs() < 1e-13, "{tc}");
     }
 
     #[test]
