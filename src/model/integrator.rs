@@ -715,6 +715,12 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                             if err <= DOUBLE_BELOW && self.hist_len as usize == HIST_MAX && 2.0 * ha <= max_step {
                                 self.double_spacing();
                             }
+                            // The controller's step (left by the last Runge-Kutta step)
+                            // must not stop the pair at the spacing its estimate passed:
+                            // below it, the next step would go to DOP853 and end the
+                            // history (after a doubling, 55 evaluations over 6 ms of the
+                            // default scenario before the pair ran again).
+                            self.h = self.h.max(self.hist_h);
                             return Ok(());
                         }
                         // The step is cut at the event and the history starts again: no wait.
