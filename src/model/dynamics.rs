@@ -118,10 +118,16 @@ pub struct DecayBound {
     pub moment: f64,
     /// The moment bound without the rotors' cancellation: sum_i |F_i| |r_i|.
     pub plain_moment: f64,
-    /// Whether `force` and `plain_moment` times CERT_FACTOR bound the same quantities at
-    /// any later time for every geometry whose sphere distances d_i' lie within CERT_EPS
-    /// (relative) of these d_i (all spheres still passed). Per sphere, |F_i| =
-    /// 2 pi R^2 Ps(d) J(s0, kappa), with J(s) = max over u >= s of |I(u)|:
+    /// With `certifiable`: sum_i C_i and sum_i C_i |r_i|, where C_i is sphere i's bound
+    /// |F_i| if that is certifiable by itself (first derivation below), else the looser
+    /// C_i = 2 pi R^2 Ps K(s0) (second derivation).
+    pub cert_force: f64,
+    pub cert_moment: f64,
+    /// Whether `cert_force` and `cert_moment` times CERT_FACTOR bound sum_i |F_i| and
+    /// sum_i |F_i| |r_i| at any later time for every geometry whose sphere distances d_i'
+    /// lie within CERT_EPS (relative) of these d_i (all spheres still passed). Per
+    /// sphere, |F_i| = 2 pi R^2 Ps(d) J(s0, kappa), with J(s) = max over u >= s of |I(u)|.
+    /// First derivation, for a sphere with s0 at least 0.2 past s*:
     /// - Ps (Sadovskiy: positive terms in 1/d, 1/d^2, 1/d^3; or constant) grows at most
     ///   by (1 - eps)^-3 < 1.01;
     /// - later times only raise s0 = (t - t_a(d)) / tau(d); the distance moves it by at
@@ -133,6 +139,20 @@ pub struct DecayBound {
     ///   so for kappa <= 3, |A| changes by at most 13.4 % and s_z by at most 0.095, and
     ///   with s0 at least 0.2 past s* the factor (s - s_z) by at most 8.7 %.
     /// The product is below 1.01 x 1.106 x 1.134 x 1.087 < 1.38 < CERT_FACTOR.
+    ///
+    /// Second derivation, for any passed sphere: |I(u)| = 2 e^(-u) |alpha + A u| <= g(u) =
+    /// 2 e^(-u) (alpha + |A| u), so J(s) <= K(s) = max over u >= s of g(u), which is g(s)
+    /// itself (g falls from u = 1 - alpha / |A| = 1 - s_z on, and s_z >= 2). Then:
+    /// - K(s - delta) <= e^delta K(s), since g(u) <= e^delta g(s) on [s - delta, s];
+    /// - g is linear in (alpha, |A|), both positive: under the kappa change above each
+    ///   moves by at most 13.4 % (d ln alpha / d ln kappa <= 3.2 and d ln|A| / d ln kappa
+    ///   <= 2.5 for kappa <= 3);
+    /// - Ps as above.
+    /// The product is below 1.01 x 1.106 x 1.134 < 1.27 < CERT_FACTOR. K is looser than J
+    /// (near s_z, where I changes sign, by about 11x), but it certifies the long decays
+    /// before s*, where the bound is already far below the peaks and would otherwise be
+    /// worked out again at every step (the default scenario: 5.4-16.3 ms).
+    /// Both need kappa <= 3, the shift <= 0.1 and |b| <= 10.
     pub certifiable: bool,
 }
 
@@ -428,6 +448,7 @@ impl Model {
         }
         let dvec = Vector3::new(y[0], y[1], y[2]) - blast.charge;
         let (mut f, mut m) = (0.0, 0.0);
+        let (mut cert_force, mut cert_moment) = (0.0, 0.0);
         let (mut pv, mut qv) = (Vector3::zeros(), Vector3::zeros());
         let mut terms = [(0.0, 0.0, 0.0, 0.0); 5];
         let mut rate = f64::INFINITY;
@@ -444,14 +465,19 @@ impl Model {
             }
             let scale = 2.0 * std::f64::consts::PI * radius * radius * b.ps;
             let (alpha, a) = sphere::planar_passed_coefficients(kappa);
-            // See DecayBound::certifiable: s0 shifted by at most `shift` stays 0.2 past the
-            // local maximum s* = 1 - alpha / A of |I|.
+            // See DecayBound::certifiable: s0 shifted by at most `shift`; the first
+            // derivation where that stays 0.2 past the local maximum s* = 1 - alpha / A of
+            // |I|, else the second (K(s0) = 2 e^(-s0) (alpha + |A| s0), A < 0).
             let shift = 1.01 * CERT_EPS * (d * b.inv_tau / front.c_inf + s0);
-            certifiable &= kappa <= CERT_MAX_KAPPA && shift <= 0.1 && s0 - shift >= 1.2 - alpha / a;
+            certifiable &= kappa <= CERT_MAX_KAPPA && shift <= 0.1;
             let e0 = (-s0).exp();
             let fi = scale * sphere::planar_passed_bound_with(s0, alpha, a, e0);
+            let ci = if s0 - shift >= 1.2 - alpha / a { fi } else { scale * 2.0 * e0 * (alpha - a * s0) };
+            let arm = self.vehicle.offsets[i].norm();
             f += fi;
-            m += fi * self.vehicle.offsets[i].norm();
+            m += fi * arm;
+            cert_force += ci;
+            cert_moment += ci * arm;
             if i > 0 {
                 // The force along e_i is -scale I; over d_i it multiplies arm_i x D.
                 let c = -2.0 * scale * e0 / d;
@@ -465,7 +491,7 @@ impl Model {
         }
         let plain_moment = m;
         if m <= moment_limit {
-            return Some(DecayBound { force: f, moment: m, plain_moment, certifiable });
+            return Some(DecayBound { force: f, moment: m, plain_moment, cert_force, cert_moment, certifiable });
         }
         let (mut a1, mut a2, mut gross) = (qv.norm(), 0.0, 0.0);
         for &(p, q, v, inv_tau) in &terms[1..] {
@@ -476,7 +502,7 @@ impl Model {
         }
         let refined = sphere::decaying_quadratic_max(rate, pv.norm(), a1, a2);
         let m = if refined <= 1e-12 * gross { 0.0 } else { m.min(refined) };
-        Some(DecayBound { force: f, moment: m, plain_moment, certifiable })
+        Some(DecayBound { force: f, moment: m, plain_moment, cert_force, cert_moment, certifiable })
     }
 
     /// One event function (for the root finder): computes only sphere `index / 4`.
@@ -706,7 +732,7 @@ mod tests {
         let near = Parameters { initial_x: 1.5, initial_y: 1.0, initial_z: -1.5, ..Parameters::default() };
         let far = Parameters { initial_x: 12.0, initial_y: -5.0, initial_z: 6.0, ..Parameters::default() };
         let constant = Parameters { blast_model: crate::model::params::BlastModel::Constant, ..Parameters::default() };
-        let mut certified = 0;
+        let (mut certified, mut by_k) = (0, 0);
         for p in [Parameters::default(), near, far, constant] {
             let m = Model::new(&p);
             let blast = m.blast.as_ref().unwrap();
@@ -714,8 +740,10 @@ mod tests {
             let g = Vector3::new(y[0], y[1], y[2]);
             let t_a = blast.arrival.at((g - blast.charge).norm());
             let away = (g - blast.charge).normalize();
-            for j in 0..30 {
-                let t = t_a + 5e-3 + 1e-3 * j as f64;
+            for j in 0..40 {
+                // From just after the front has passed (the second derivation) into the
+                // far decay (the first).
+                let t = t_a + 5e-4 + 1e-3 * j as f64;
                 let mode = m.mode_at(t, &y);
                 let k = m.kinematics(&y);
                 let Some(b) = m.decaying_blast_bounds_detail(t, &y, &k, &mode, f64::INFINITY) else { continue };
@@ -723,6 +751,9 @@ mod tests {
                     continue;
                 }
                 certified += 1;
+                if b.cert_force > b.force {
+                    by_k += 1;
+                }
                 let d = m.sphere_distances(&y).unwrap();
                 let reach = CERT_EPS * d.iter().cloned().fold(f64::INFINITY, f64::min);
                 let mut worst: f64 = 0.0;
@@ -742,13 +773,13 @@ mod tests {
                     let t2 = t + 4e-2 * u;
                     let mode2 = m.mode_at(t2, &y2);
                     let b2 = m.decaying_blast_bounds_detail(t2, &y2, &m.kinematics(&y2), &mode2, f64::INFINITY).unwrap();
-                    worst = worst.max(b2.force / b.force).max(b2.plain_moment / b.plain_moment);
+                    worst = worst.max(b2.force / b.cert_force).max(b2.plain_moment / b.cert_moment);
                 }
                 // (In fact they grow by far less than the derivation allows.)
                 assert!(worst <= CERT_FACTOR && worst < 1.1, "t = {t}: bounds grew {worst}x");
             }
         }
-        assert!(certified > 60, "only {certified} certifiable bounds");
+        assert!(certified > 100 && by_k > 20, "only {certified} certifiable bounds, {by_k} of them by K");
     }
 
     #[test]

@@ -453,7 +453,7 @@ impl Simulation {
         let half_moment = 0.5 * self.peak_moment;
         let Some(b) = self.model.decaying_blast_bounds_detail(t, y, &k, mode, half_moment) else { return false };
         let limit = 0.5 / CERT_FACTOR;
-        if b.certifiable && b.force <= limit * self.peak_force && b.plain_moment <= limit * self.peak_moment {
+        if b.certifiable && b.cert_force <= limit * self.peak_force && b.cert_moment <= limit * self.peak_moment {
             self.quiet_certificate.set(Some((t, d)));
         }
         b.force <= 0.5 * self.peak_force && b.moment <= half_moment
