@@ -171,6 +171,10 @@ pub struct Simulation {
     /// peaks (a cache, not serialized: where it holds, the bound computed anew would
     /// say the same, so no decision depends on it).
     quiet_certificate: Cell<Option<(f64, [f64; 5])>>,
+    /// The sphere distances of the last clearance check, with its time and state (a
+    /// cache, not serialized): the next step starts there, and its certificate test
+    /// needs only them.
+    end_distances: Option<(f64, State, [f64; 5])>,
     pending_warnings: Vec<String>,
     /// Outputs at `time`, computed on first request (hosts read them one by one).
     outputs_cache: Cell<Option<Outputs>>,
@@ -241,6 +245,7 @@ impl Simulation {
             warned: 0,
             subsonic_from: f64::INFINITY,
             quiet_certificate: Cell::new(None),
+            end_distances: None,
             pending_warnings: notes,
             outputs_cache: Cell::new(None),
         };
@@ -371,6 +376,7 @@ impl Simulation {
             }
             // (One pass over the spheres for the clearance and the validity checks.)
             let distances = self.model.sphere_distances(&y1);
+            self.end_distances = distances.map(|d| (self.stepper.t1, y1, d));
             let (clearance, sphere) = distances.map_or((f64::INFINITY, 0), |d| self.model.clearance_from(&d));
             if clearance <= 0.0 {
                 self.failed = true;
@@ -443,13 +449,20 @@ impl Simulation {
         if !mode.phase.iter().all(|p| *p == Phase::Passed) {
             return false;
         }
-        let k = self.model.kinematics(y);
-        let Some(d) = self.model.sphere_distances_from(&k) else { return false };
+        let (k, d) = match self.end_distances {
+            Some((t_e, y_e, d)) if t_e == t && y_e == *y => (None, d),
+            _ => {
+                let k = self.model.kinematics(y);
+                let Some(d) = self.model.sphere_distances_from(&k) else { return false };
+                (Some(k), d)
+            }
+        };
         if let Some((t_c, d_c)) = self.quiet_certificate.get() {
             if t >= t_c && d.iter().zip(&d_c).all(|(d, c)| (d - c).abs() <= CERT_EPS * c) {
                 return true;
             }
         }
+        let k = k.unwrap_or_else(|| self.model.kinematics(y));
         let half_moment = 0.5 * self.peak_moment;
         let Some(b) = self.model.decaying_blast_bounds_detail(t, y, &k, mode, half_moment) else { return false };
         let limit = 0.5 / CERT_FACTOR;
@@ -799,6 +812,7 @@ impl Simulation {
             warned,
             subsonic_from: f64::INFINITY,
             quiet_certificate: Cell::new(None),
+            end_distances: None,
             pending_warnings,
             outputs_cache: Cell::new(None),
         };
