@@ -885,8 +885,11 @@ fn normalize_quaternion(y: &mut State) {
     }
 }
 
-/// Samples per internal step for the peak search.
-const SAMPLES: usize = 8;
+/// Samples per internal step for the peak search. Within a step the loads are smooth
+/// (every front crossing is an event) on the scale of the step, which the error control
+/// sets: four samples bracket each maximum there as eight did (the same peaks to 1e-15
+/// on the grid, and see the test against a 0.5-us grid), and Brent's method does the rest.
+const SAMPLES: usize = 4;
 
 /// Local maxima (time, value) found on one internal step; unused entries are (+inf, 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -1183,20 +1186,57 @@ pub fn decode_parameters(bytes: &[u8]) -> Result<(Parameters, usize), ModelError
 
 #[cfg(test)]
 mod tests {
-    use super::brent_max;
+    use super::{brent_max, Parameters, Simulation};
     use std::cell::Cell;
+
+    #[test]
+    fn the_running_peaks_are_the_largest_loads_on_a_fine_grid() {
+        // The peak search (SAMPLES per internal step, then Brent where a sample could
+        // bracket a maximum that matters) against |F| and |M| read at every 0.5 us over
+        // the first 30 ms (the integration does not depend on the communication steps):
+        // never below them, and above them by no more than the grid's spacing allows
+        // (measured: 4e-5 at most, at a moment peak on a front's kink). The peaks are
+        // those of one advance over the 30 ms; the fine run's would also see every
+        // communication point. Near and far, charge off every axis and on the vertical one
+        // (where the moment is round-off: 1e-9 of the force covers it), a spinning vehicle.
+        let configs = [
+            Parameters::default(),
+            Parameters { initial_x: 1.2, initial_y: -0.9, initial_z: -2.0, ..Parameters::default() },
+            Parameters { initial_x: 9.0, initial_y: 8.0, initial_z: 4.0, ..Parameters::default() },
+            Parameters { initial_x: 0.0, initial_y: 0.0, initial_z: -5.0, ..Parameters::default() },
+            Parameters { initial_p: 5.0, initial_q: -3.0, initial_r: 2.0, ..Parameters::default() },
+        ];
+        for p in configs {
+            let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.03)).unwrap();
+            let (mut f_max, mut m_max) = (0.0f64, 0.0f64);
+            for _ in 0..60_000 {
+                sim.advance(5e-7).unwrap();
+                let o = sim.outputs();
+                let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                f_max = f_max.max(norm(o.blast_force));
+                m_max = m_max.max(norm(o.blast_moment));
+            }
+            let mut one = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.03)).unwrap();
+            one.advance(0.03).unwrap();
+            let o = one.outputs();
+            assert!(f_max > 100.0, "{p:?}: no load");
+            assert!(o.peak_blast_force >= f_max * (1.0 - 1e-12) && o.peak_blast_force <= f_max * (1.0 + 1e-4), "{} against {f_max}", o.peak_blast_force);
+            assert!(o.peak_blast_moment >= m_max * (1.0 - 1e-12) - 1e-9 * f_max && o.peak_blast_moment <= m_max * (1.0 + 1e-4) + 1e-9 * f_max, "{} against {m_max}", o.peak_blast_moment);
+        }
+    }
 
     #[test]
     fn brent_finds_a_sharp_maximum_and_a_warm_start_saves_evaluations() {
         // The shape of the default force peak: f''/f of about 2.6e8 s^-2 (1.3e-4 lower
-        // 1 us either side), on a bracket of two sample spacings of a 70-us step.
+        // 1 us either side), on a bracket of two sample spacings (SAMPLES = 4) of a 70-us
+        // step.
         let (peak, at) = (3328.69, 5.0703e-3);
         let calls = Cell::new(0);
         let f = |t: f64| {
             calls.set(calls.get() + 1);
             peak * (-1.3e8 * (t - at).powi(2)).exp()
         };
-        let (a, b) = (5.0550e-3, 5.0725e-3);
+        let (a, b) = (5.0550e-3, 5.0900e-3);
         let (t_cold, v_cold) = brent_max(f, a, b, None);
         let cold = calls.replace(0);
         // (The sample nearest the maximum, at least as large as both ends.)
