@@ -645,10 +645,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let t = self.t1;
         let y = self.y1;
         let mode = self.mode;
-        let mut k = [[0.0; N]; STAGES_EXT];
         let mut k0 = [0.0; N];
         self.first_stage(sys, &mut k0);
-        k[0] = k0;
         let mut rejected_before = false;
         let crossing = self.predicted_crossing(sys.num_events(), self.h.min(max_step));
         // The 5th-order pair only where the step size controller asks for max_step or
@@ -734,7 +732,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             if self.f1_predicted {
                 self.f1_ready = false;
                 self.first_stage(sys, &mut k0);
-                k[0] = k0;
             }
             if try_low {
                 try_low = false;
@@ -751,6 +748,10 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     back_off(&mut self.low_misses, &mut self.low_wait, LOW_ORDER_MAX_WAIT);
                 }
             }
+            // (The stages only here: the Adams pair and DOPRI5 need k0 alone, and the 2 kB
+            // of DOP853's stages cost an Adams step a tenth of its bookkeeping to clear.)
+            let mut k = [[0.0; N]; STAGES_EXT];
+            k[0] = k0;
             let y_new = self.stages(sys, h, &mut k, &mode, true);
             // Error estimate (Hairer's stretched norm of the 5th- and 3rd-order estimators).
             let (mut e5, mut b) = ([0.0; N], [0.0; N]);
