@@ -1178,6 +1178,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let ne = sys.num_events();
         let mut crossing = [false; MAX_EVENTS];
         let mut any = false;
+        if self.fired_at_t1 == 0 {
+            // (Most steps: a sign change between two finite values, without branches.)
+            for i in 0..ne {
+                let (a, b) = (self.g1[i], g_new[i]);
+                crossing[i] = a.is_finite() & b.is_finite() & (sign_pos(a) != sign_pos(b));
+                any |= crossing[i];
+            }
+            return (crossing, any);
+        }
         for i in 0..ne {
             let (a, b) = (self.g1[i], g_new[i]);
             if !a.is_finite() || !b.is_finite() {
