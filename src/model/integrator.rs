@@ -125,6 +125,14 @@ const PEC_RECHECK: u32 = 16;
 /// it) when it is at most this fraction of the step the controller wanted.
 const LANDING_LOW_ORDER: f64 = 0.5;
 
+/// Where the caller searches the step for load maxima (no `low_order_ok`), a landing step
+/// goes to DOPRI5 when it is at most this fraction of the step the controller wanted:
+/// the pulse's fronts reach the spheres microseconds apart, and on such a step DOPRI5's
+/// estimate passes and its 4th-order dense output is as accurate as the step (the grid's
+/// peaks agree to 1e-15); 6 evaluations instead of DOP853's 15 (-1.6 % of the grid's
+/// instructions; the default scenario has no such step).
+const SEARCHED_LANDING_LOW_ORDER: f64 = 0.05;
+
 /// An event predicted nearer than this fraction of the step is left to the step: a
 /// landing there would hardly move (the secant's prediction is then at its resolution).
 const TINY_LANDING: f64 = 1e-4;
@@ -674,8 +682,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             let wanted = h;
             // Ending a step just past a predicted event puts the event near the step's end
             // (see cut_at_event). Such a step, when it is at most LANDING_LOW_ORDER of the
-            // step the controller wanted, is taken with DOPRI5 where the caller allows it:
-            // DOP853's error there is far below the tolerance, and 6 evaluations do. One
+            // step the controller wanted, is taken with DOPRI5 where the caller allows it
+            // (SEARCHED_LANDING_LOW_ORDER where it does not, see there): DOP853's error
+            // there is far below the tolerance, and 6 evaluations do. One
             // predicted within the first EVENT_EDGE of the step is landed on with DOPRI5
             // too where allowed (if not nearer than TINY_LANDING), else left to the step
             // (it lies near the start: DOP853 crosses it and is cut there).
@@ -686,7 +695,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     h = to_event;
                     try_multi = false;
                     // (Near the start h is at most EVENT_EDGE of `wanted`.)
-                    landing = low && h <= LANDING_LOW_ORDER * wanted;
+                    landing = !low_tried && h <= if low_order_ok { LANDING_LOW_ORDER } else { SEARCHED_LANDING_LOW_ORDER } * wanted;
                     try_low = landing;
                 }
             }
