@@ -138,6 +138,7 @@ pub struct DecayBound {
     ///   exponent |b| <= 10); d ln|A| / d ln kappa <= 1 + kappa and |d s_z / d kappa| <= 1,
     ///   so for kappa <= 3, |A| changes by at most 13.4 % and s_z by at most 0.095, and
     ///   with s0 at least 0.2 past s* the factor (s - s_z) by at most 8.7 %.
+    ///
     /// The product is below 1.01 x 1.106 x 1.134 x 1.087 < 1.38 < CERT_FACTOR.
     ///
     /// Second derivation, for any passed sphere: |I(u)| = 2 e^(-u) |alpha + A u| <= g(u) =
@@ -148,6 +149,7 @@ pub struct DecayBound {
     ///   moves by at most 13.4 % (d ln alpha / d ln kappa <= 3.2 and d ln|A| / d ln kappa
     ///   <= 2.5 for kappa <= 3);
     /// - Ps as above.
+    ///
     /// The product is below 1.01 x 1.106 x 1.134 < 1.27 < CERT_FACTOR. K is looser than J
     /// (near s_z, where I changes sign, by about 11x), but it certifies the long decays
     /// before s*, where the bound is already far below the peaks and would otherwise be
