@@ -134,7 +134,7 @@ const LANDING_LOW_ORDER: f64 = 0.5;
 const SEARCHED_LANDING_LOW_ORDER: f64 = 0.05;
 
 /// An event predicted nearer than this fraction of the step is left to the step: a
-/// landing there would hardly move (the secant's prediction is then at its resolution).
+/// landing there would hardly move (the prediction is then at its resolution).
 const TINY_LANDING: f64 = 1e-4;
 
 /// After a failed attempt with the Adams pair, steps to wait before the next one
