@@ -516,8 +516,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         if self.pending_multistep {
             self.build_multistep_dense();
-            self.dense_pending = false;
-            self.dense_ready = true;
             return;
         }
         let mut k = [[0.0; N]; STAGES_EXT];
@@ -587,7 +585,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         }
         *k0 = self.f1;
     }
-
 
     /// Build the dense output of the step from (t, y) with length h and stages k
     /// (k[12] = f(t+h, y_new)).
@@ -885,8 +882,6 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     fn double_spacing(&mut self) {
         if self.dense_pending && self.pending_multistep {
             self.build_multistep_dense();
-            self.dense_pending = false;
-            self.dense_ready = true;
         }
         let every_other: [[f64; N]; adams::K - 1] = std::array::from_fn(|j| *self.past(2 * j + 1));
         self.hist[..adams::K - 1].copy_from_slice(&every_other);
@@ -1127,7 +1122,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// The dense output of the last step, taken with the Adams pair: the corrector's
     /// interpolant, from f at the predicted point (k_pending[0]) and the history, whose
     /// first entries are now f at t0, t0 - h, ..., plus the extrapolation (k_pending[1])
-    /// in proportion to the time into the step, so that it ends at the step's value.
+    /// in proportion to the time into the step, so that it ends at the step's value. The
+    /// pending dense output is then ready.
     fn build_multistep_dense(&mut self) {
         let h = self.h_dense;
         for r in 0..7 {
@@ -1140,6 +1136,8 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         for i in 0..N {
             self.cont[0][i] += self.k_pending[1][i];
         }
+        self.dense_pending = false;
+        self.dense_ready = true;
     }
 
     /// Make [t, t_new] the last step when it ends without an event: its start, its mode,
