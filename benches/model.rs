@@ -9,6 +9,10 @@ use quadblast::model::{Parameters, Simulation};
 use std::hint::black_box;
 use std::time::Instant;
 
+/// Other processes' or the hypervisor's share (in CPUs) above which the figures are
+/// flagged as measured on a busy machine.
+const BUSY_WARNING: f64 = 0.1;
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let n = v.len();
@@ -31,6 +35,48 @@ fn time_it(runs: usize, batch: usize, mut f: impl FnMut()) -> f64 {
     median(v)
 }
 
+/// CPU time on this machine while a measurement ran, from /proc (Linux; None elsewhere):
+/// what other processes used, and what the hypervisor took (steal), each in CPUs (1.0 =
+/// one CPU busy the whole time). On the 2-vCPU development machine a compile on the
+/// other vCPU slows this single-threaded benchmark by up to 1.5x (README, Speed), so the
+/// figures say in what state they were measured.
+#[derive(Clone, Copy)]
+struct CpuSnapshot {
+    /// Busy and steal ticks over all CPUs, all ticks, and this process's own ticks.
+    busy: u64,
+    steal: u64,
+    total: u64,
+    own: u64,
+}
+
+impl CpuSnapshot {
+    fn now() -> Option<CpuSnapshot> {
+        let stat = std::fs::read_to_string("/proc/stat").ok()?;
+        let line = stat.lines().next()?;
+        let f: Vec<u64> = line.split_whitespace().skip(1).map(|v| v.parse().ok()).collect::<Option<_>>()?;
+        // user nice system idle iowait irq softirq steal (guest time is inside user).
+        let (idle, iowait, steal) = (*f.get(3)?, *f.get(4)?, *f.get(7)?);
+        let total: u64 = f.iter().take(8).sum();
+        let own_stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+        // Fields after the command name (which may hold spaces) start at field 3.
+        let after = &own_stat[own_stat.rfind(')')? + 2..];
+        let g: Vec<&str> = after.split_whitespace().collect();
+        let own = g.get(11)?.parse::<u64>().ok()? + g.get(12)?.parse::<u64>().ok()?;
+        Some(CpuSnapshot { busy: total - idle - iowait - steal, steal, total, own })
+    }
+
+    /// (other processes, steal) in CPUs since `self`, with `cpus` CPUs.
+    fn since(&self, cpus: f64) -> Option<(f64, f64)> {
+        let now = CpuSnapshot::now()?;
+        let per_cpu = (now.total - self.total) as f64 / cpus;
+        if per_cpu <= 0.0 {
+            return None;
+        }
+        let other = (now.busy - self.busy).saturating_sub(now.own - self.own) as f64 / per_cpu;
+        Some((other, (now.steal - self.steal) as f64 / per_cpu))
+    }
+}
+
 fn on_ray(d0: f64, theta: f64, phi: f64) -> Parameters {
     let (t, f) = (theta.to_radians(), phi.to_radians());
     Parameters { initial_x: d0 * f.sin() * t.cos(), initial_y: d0 * f.sin() * t.sin(), initial_z: d0 * f.cos(), ..Parameters::default() }
@@ -48,6 +94,9 @@ fn scenario(p: &Parameters, h: f64) -> f64 {
 fn main() {
     let runs = 25;
     let p = Parameters::default();
+    let cpus = std::thread::available_parallelism().map_or(1.0, |n| n.get() as f64);
+    let whole_run = CpuSnapshot::now();
+    let scenario_start = CpuSnapshot::now();
 
     // One 90-ms default scenario: one communication step of 90 ms, and 900 steps of 0.1 ms.
     // (101 batches: a median over some 0.2 s, not over one 50-ms burst of the machine.)
@@ -57,6 +106,7 @@ fn main() {
     let t_scenario_900 = time_it(101, 4, || {
         black_box(scenario(black_box(&p), 1e-4));
     });
+    let scenario_load = scenario_start.and_then(|s| s.since(cpus));
     let stats = {
         let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
         sim.advance(0.09).unwrap();
@@ -131,11 +181,15 @@ fn main() {
         let s = sim.stats();
         (acc.0 + s.rhs_evaluations, acc.1 + s.accepted, acc.2 + s.low_order_steps, acc.3 + s.multistep_steps)
     });
+    let grid_start = CpuSnapshot::now();
     let t_grid = time_it(runs.min(21), 1, || {
         for c in &cases {
             black_box(scenario(c, 0.09));
         }
     });
+    let grid_load = grid_start.and_then(|s| s.since(cpus));
+    let run_load = whole_run.and_then(|s| s.since(cpus));
+    let load_json = |l: Option<(f64, f64)>| l.map_or(serde_json::Value::Null, |(other, steal)| serde_json::json!({"other_processes_cpus": other, "steal_cpus": steal}));
 
     let paper_simulink = 1.098;
     let json = serde_json::json!({
@@ -162,6 +216,13 @@ fn main() {
         "grid_steps_low_order": grid_stats.2,
         "grid_steps_multistep": grid_stats.3,
         "targets": {"scenario_90ms_s": 0.5e-3, "grid_36_cases_s": 20e-3, "closed_form_speedup": 10.0},
+        "machine_load": {
+            "cpus": cpus,
+            "note": "CPU time of other processes and the hypervisor's steal during the measurements, in CPUs (from /proc; null where unavailable)",
+            "whole_run": load_json(run_load),
+            "scenario_90ms": load_json(scenario_load),
+            "grid_36_cases": load_json(grid_load),
+        },
     });
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
     std::fs::create_dir_all(&dir).unwrap();
@@ -172,4 +233,12 @@ fn main() {
     std::fs::write(&path, serde_json::to_string_pretty(&doc).unwrap()).unwrap();
     println!("{}", serde_json::to_string_pretty(&doc["model"]).unwrap());
     println!("written {}", path.display());
+    if let Some((other, steal)) = run_load {
+        if other > BUSY_WARNING || steal > BUSY_WARNING {
+            println!(
+                "warning: during the benchmark other processes used {other:.2} CPU and the hypervisor took {steal:.2} CPU of this {cpus}-CPU machine: \
+                 the figures are slower than the machine's own (on the 2-vCPU development machine a compile on the other vCPU costs up to 1.5x; README, Speed)"
+            );
+        }
+    }
 }
