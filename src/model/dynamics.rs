@@ -576,7 +576,15 @@ impl Model {
 
     /// The distances of the sphere centres from the charge (None without a blast).
     pub fn sphere_distances(&self, y: &State) -> Option<[f64; 5]> {
-        self.sphere_distances_from(&self.kinematics(y))
+        let blast = self.blast.as_ref()?;
+        // The positions of `kinematics`, by the same operations (the same bits), without
+        // the velocities.
+        let rot = rotation(y);
+        let x = Vector3::new(y[0], y[1], y[2]);
+        Some(std::array::from_fn(|i| {
+            let pos = if i == 0 { x } else { x + rot * self.vehicle.offsets[i] };
+            (pos - blast.charge).norm()
+        }))
     }
 
     /// [`Model::sphere_distances`] from the state's kinematics.
@@ -802,6 +810,21 @@ mod tests {
         let mut dy = [0.0; N];
         m.rhs(0.0, &y, &[4.905; 4], &Mode::default(), &mut dy);
         assert!(dy.iter().all(|v| v.abs() < 1e-14), "{dy:?}");
+    }
+
+    #[test]
+    fn sphere_distances_are_those_of_the_kinematics_to_the_bit() {
+        let p = Parameters { initial_roll: 0.3, initial_pitch: -0.7, initial_yaw: 2.1, ..Parameters::default() };
+        let m = Model::new(&p);
+        let mut y = initial_state(&p);
+        // An unnormalised quaternion, as a stage state has.
+        for v in &mut y[6..10] {
+            *v *= 1.0 + 3e-9;
+        }
+        let direct = m.sphere_distances(&y).unwrap();
+        let from_kinematics = m.sphere_distances_from(&m.kinematics(&y)).unwrap();
+        assert_eq!(direct.map(f64::to_bits), from_kinematics.map(f64::to_bits));
+        assert!(direct.iter().all(|d| (d - 5.0).abs() < 0.3), "{direct:?}");
     }
 
     #[test]

@@ -842,7 +842,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
     /// Entry j of the Adams pair's history, newest first: f at t1 - (j + 1) hist_h.
     #[inline]
     fn past(&self, j: usize) -> &[f64; N] {
-        &self.hist[(self.hist_head + j) % HIST_MAX]
+        // (head + j < 2 HIST_MAX: one conditional subtraction instead of a division by 12.)
+        let i = self.hist_head + j;
+        &self.hist[if i >= HIST_MAX { i - HIST_MAX } else { i }]
     }
 
     /// sum over j = 0..K-1 of w(j) F_j, in that order: the Adams formulas' sums, where
