@@ -9,8 +9,8 @@ use quadblast::model::{Parameters, Simulation};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Other processes' or the hypervisor's share (in CPUs) above which the figures are
-/// flagged as measured on a busy machine.
+/// Other processes' share (in CPUs) above which the figures are flagged as measured on
+/// a busy machine.
 const BUSY_WARNING: f64 = 0.1;
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -234,10 +234,12 @@ fn main() {
     println!("{}", serde_json::to_string_pretty(&doc["model"]).unwrap());
     println!("written {}", path.display());
     if let Some((other, steal)) = run_load {
-        if other > BUSY_WARNING || steal > BUSY_WARNING {
+        // (Steal comes and goes in bursts, which the medians mostly pass over; another
+        // process on the other vCPU slows every run.)
+        if other > BUSY_WARNING {
             println!(
-                "warning: during the benchmark other processes used {other:.2} CPU and the hypervisor took {steal:.2} CPU of this {cpus}-CPU machine: \
-                 the figures are slower than the machine's own (on the 2-vCPU development machine a compile on the other vCPU costs up to 1.5x; README, Speed)"
+                "warning: other processes used {other:.2} CPU of this {cpus}-CPU machine during the benchmark (the hypervisor took {steal:.2}): \
+                 the figures may be slower than the machine's own (on the 2-vCPU development machine a compile on the other vCPU costs up to 1.5x; README, Speed)"
             );
         }
     }
