@@ -222,6 +222,13 @@ pub struct Stepper<const N: usize, M> {
     pub stats: Stats,
 }
 
+/// The error norms' scale of one component over a step from a to b (Hairer's): every
+/// estimate (DOP853, DOPRI5, the Adams pair's, its Lipschitz constant) is measured in it.
+#[inline]
+fn error_scale(atol: f64, rtol: f64, a: f64, b: f64) -> f64 {
+    atol + rtol * a.abs().max(b.abs())
+}
+
 /// sum_j w[j] k_j over the stages that `w` covers, in stage order, skipping zero
 /// weights (most of a tableau is zero): stage arguments, dense-output coefficients.
 #[inline]
@@ -770,7 +777,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             }
             let (mut err5, mut err3) = (0.0, 0.0);
             for i in 0..N {
-                let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+                let sk = error_scale(atol, rtol, y[i], y_new[i]);
                 let e3 = b[i] - BHH[0] * k[0][i] - BHH[1] * k[8][i] - BHH[2] * k[11][i];
                 err5 += (e5[i] / sk).powi(2);
                 err3 += (e3 / sk).powi(2);
@@ -966,7 +973,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             for j in 0..dp5::STAGES {
                 e += dp5::E[j] * k[j][i];
             }
-            let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+            let sk = error_scale(atol, rtol, y[i], y_new[i]);
             err += (h * e / sk).powi(2);
         }
         let err = (err / N as f64).sqrt();
@@ -1074,7 +1081,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
         let mut extra = [0.0; N];
         for i in 0..N {
             extra[i] = adams::MILNE * (y_new[i] - y_pred[i]);
-            let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+            let sk = error_scale(atol, rtol, y[i], y_new[i]);
             err += (extra[i] / sk).powi(2);
         }
         let err = (err / N as f64).sqrt();
@@ -1095,7 +1102,7 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             // L in the direction of the correction, in the error norm's weights.
             let (mut df, mut dy) = (0.0, 0.0);
             for i in 0..N {
-                let sk = atol + rtol * y[i].abs().max(y_new[i].abs());
+                let sk = error_scale(atol, rtol, y[i], y_new[i]);
                 df += ((f_new[i] - f_pred[i]) / sk).powi(2);
                 dy += ((y_new[i] - y_pred[i]) / sk).powi(2);
             }
