@@ -688,14 +688,15 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
             // (see cut_at_event). Such a step, when it is at most LANDING_LOW_ORDER of the
             // step the controller wanted, is taken with DOPRI5 where the caller allows it
             // (SEARCHED_LANDING_LOW_ORDER where it does not, see there): DOP853's error
-            // there is far below the tolerance, and 6 evaluations do. One
-            // predicted within the first EVENT_EDGE of the step is landed on with DOPRI5
-            // too where allowed (if not nearer than TINY_LANDING), else left to the step
-            // (it lies near the start: DOP853 crosses it and is cut there).
+            // there is far below the tolerance, and 6 evaluations do. One predicted
+            // within the first EVENT_EDGE of the step is landed on too (if not nearer
+            // than TINY_LANDING): a step across it would be cut there, so it goes no
+            // farther for its evaluations, and the step the controller wanted before an
+            // event often fails after it (the pulse's next sphere: a 1-ms try with an
+            // error of 1e3-1e6, 12 evaluations lost, 46 of the grid's 60 rejections).
             if let Some(tc) = crossing {
                 let to_event = (tc - t) * (1.0 + LAND_PAST);
-                let low = low_order_ok && !low_tried;
-                if to_event < h && (to_event > EVENT_EDGE * h || (low && to_event > TINY_LANDING * h)) {
+                if to_event < h && to_event > TINY_LANDING * h {
                     h = to_event;
                     try_multi = false;
                     // (Near the start h is at most EVENT_EDGE of `wanted`.)
