@@ -1544,6 +1544,61 @@ mod tests {
         assert!(a.stats.multistep_steps > multi + 90);
     }
 
+    /// Two time events `gap` apart; from the first on, y' = cos(omega t): a right-hand
+    /// side that changes a thousand times faster than before it (as the pulse's loads do
+    /// after a front reaches a sphere).
+    struct TwoFronts {
+        t_first: f64,
+        gap: f64,
+        omega: f64,
+    }
+
+    impl System<1> for TwoFronts {
+        type Mode = u32;
+        fn rhs(&self, t: f64, y: &[f64; 1], mode: &u32, dy: &mut [f64; 1]) {
+            dy[0] = if *mode == 0 { -y[0] } else { (self.omega * t).cos() };
+        }
+        fn mode_at(&self, t: f64, _y: &[f64; 1]) -> u32 {
+            u32::from(t >= self.t_first) + u32::from(t >= self.t_first + self.gap)
+        }
+        fn events(&self, t: f64, _y: &[f64; 1], _mode: &u32, g: &mut [f64]) {
+            g[0] = t - self.t_first;
+            g[1] = t - (self.t_first + self.gap);
+        }
+        fn num_events(&self) -> usize {
+            2
+        }
+        fn switch(&self, mode: &mut u32, _index: usize, _direction: i8) {
+            *mode += 1;
+        }
+    }
+
+    #[test]
+    fn an_event_predicted_near_the_step_start_is_landed_on() {
+        // The second event lies 2e-4 s after the first, within the first EVENT_EDGE of the
+        // 0.05-s step the controller wants after it. A step across it would be cut there
+        // anyway; tried at 0.05 s over the fast right-hand side it fails (an error of
+        // about 1e9): the next step lands on it instead, without a rejection, with or
+        // without a peak search (DOPRI5 or DOP853).
+        for low_order_ok in [false, true] {
+            let sys = TwoFronts { t_first: 0.2, gap: 2e-4, omega: 2000.0 };
+            let mut s = Stepper::new(&sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.05 }, 0.0, [1.0]);
+            while s.stats.events == 0 {
+                s.step_with(&sys, 1.0, low_order_ok).unwrap();
+            }
+            assert!((s.t1 - 0.2).abs() < 1e-15, "{}", s.t1);
+            assert!(s.h >= 0.01, "the controller's step after the first event: {}", s.h);
+            let rejected = s.stats.rejected;
+            s.step_with(&sys, 1.0, low_order_ok).unwrap();
+            assert_eq!(s.stats.events, 2, "low_order_ok {low_order_ok}: {:?}", s.stats);
+            assert!((s.t1 - 0.2002).abs() < 1e-15, "low_order_ok {low_order_ok}: {}", s.t1);
+            assert_eq!(s.stats.rejected, rejected, "low_order_ok {low_order_ok}: {:?}", s.stats);
+            // y = e^-0.2 + (sin(omega t) - sin(omega 0.2)) / omega.
+            let exact = (-0.2f64).exp() + ((2000.0f64 * 0.2002).sin() - (2000.0f64 * 0.2).sin()) / 2000.0;
+            assert!((s.y1[0] - exact).abs() < 1e-11, "{} vs {exact}", s.y1[0]);
+        }
+    }
+
     #[test]
     fn an_unpredicted_event_inside_a_step_is_stepped_to() {
         // The first step has no previous one to predict from; the event at its middle is
