@@ -246,18 +246,23 @@ impl Model {
         let x = Vector3::new(y[0], y[1], y[2]);
         let v = Vector3::new(y[3], y[4], y[5]);
         let w = Vector3::new(y[10], y[11], y[12]);
+        let arm = self.arms(&rot);
         let mut pos = [x; 5];
         let mut vel = [v; 5];
-        let mut arm = [Vector3::zeros(); 5];
         // R (w x r) = (R w) x (R r): one rotation per sphere instead of two.
         let rw = rot * w;
         for i in 1..5 {
-            let rr = rot * self.vehicle.offsets[i];
-            arm[i] = rr;
-            pos[i] = x + rr;
-            vel[i] = v + rw.cross(&rr);
+            pos[i] = x + arm[i];
+            vel[i] = v + rw.cross(&arm[i]);
         }
         Kinematics { rot, pos, vel, arm }
+    }
+
+    /// R_BI r_i, the sphere offsets in inertial axes (zero for the body), for the rotation
+    /// `rot` of the state's attitude.
+    #[inline]
+    fn arms(&self, rot: &Matrix3<f64>) -> [Vector3<f64>; 5] {
+        std::array::from_fn(|i| if i == 0 { Vector3::zeros() } else { rot * self.vehicle.offsets[i] })
     }
 
     /// The phases and wind flags that hold at (t, y), from the event functions.
@@ -577,12 +582,11 @@ impl Model {
     /// The distances of the sphere centres from the charge (None without a blast).
     pub fn sphere_distances(&self, y: &State) -> Option<[f64; 5]> {
         let blast = self.blast.as_ref()?;
-        // The positions of `kinematics`, by the same operations (the same bits), without
-        // the velocities.
-        let rot = rotation(y);
+        // The positions of `kinematics` (the same bits), without the velocities.
+        let arm = self.arms(&rotation(y));
         let x = Vector3::new(y[0], y[1], y[2]);
         Some(std::array::from_fn(|i| {
-            let pos = if i == 0 { x } else { x + rot * self.vehicle.offsets[i] };
+            let pos = if i == 0 { x } else { x + arm[i] };
             (pos - blast.charge).norm()
         }))
     }
