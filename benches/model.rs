@@ -95,8 +95,8 @@ fn main() {
     let runs = 25;
     let p = Parameters::default();
     let cpus = std::thread::available_parallelism().map_or(1.0, |n| n.get() as f64);
+    // (The scenario's timings come first: the run's start is theirs.)
     let whole_run = CpuSnapshot::now();
-    let scenario_start = CpuSnapshot::now();
 
     // One 90-ms default scenario: one communication step of 90 ms, and 900 steps of 0.1 ms.
     // (101 batches: a median over some 0.2 s, not over one 50-ms burst of the machine.)
@@ -106,7 +106,7 @@ fn main() {
     let t_scenario_900 = time_it(101, 4, || {
         black_box(scenario(black_box(&p), 1e-4));
     });
-    let scenario_load = scenario_start.and_then(|s| s.since(cpus));
+    let scenario_load = whole_run.and_then(|s| s.since(cpus));
     let stats = {
         let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
         sim.advance(0.09).unwrap();

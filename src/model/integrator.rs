@@ -1577,9 +1577,9 @@ mod tests {
     fn an_event_predicted_near_the_step_start_is_landed_on() {
         // The second event lies 2e-4 s after the first, within the first EVENT_EDGE of the
         // 0.05-s step the controller wants after it. A step across it would be cut there
-        // anyway; tried at 0.05 s over the fast right-hand side it fails (an error of
-        // about 1e9): the next step lands on it instead, without a rejection, with or
-        // without a peak search (DOPRI5 or DOP853).
+        // anyway; tried at 0.05 s over the fast right-hand side its estimate fails: the
+        // next step lands on it instead, without a rejection, with or without a peak
+        // search (DOPRI5 or DOP853).
         for low_order_ok in [false, true] {
             let sys = TwoFronts { t_first: 0.2, gap: 2e-4, omega: 2000.0 };
             let mut s = Stepper::new(&sys, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.05 }, 0.0, [1.0]);
