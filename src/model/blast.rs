@@ -2,6 +2,7 @@
 //! Friedlander waveform, front speed and arrival time, Dewey wind.
 
 use super::params::{BlastModel, Parameters, WindModel};
+use super::exp::exp;
 use super::quadrature::Rule;
 use std::cell::RefCell;
 
@@ -507,10 +508,10 @@ impl DeweyParams {
         let bt = self.beta * t_scaled;
         match model {
             WindModel::None => 0.0,
-            WindModel::Dewey => DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-self.alpha * t_scaled).exp() + self.a * ln_1p(bt)),
+            WindModel::Dewey => DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * exp(-self.alpha * t_scaled) + self.a * ln_1p(bt)),
             WindModel::DeweyDecayed => {
-                let decay = (-t_scaled).exp();
-                DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * (-(self.alpha + 1.0) * t_scaled).exp() + self.a * ln_1p(bt) * decay)
+                let decay = exp(-t_scaled);
+                DEWEY_MACH_SPEED * (self.vs * (1.0 - bt) * exp(-(self.alpha + 1.0) * t_scaled) + self.a * ln_1p(bt) * decay)
             }
         }
     }

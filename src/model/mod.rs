@@ -7,6 +7,7 @@
 pub mod blast;
 pub mod codec;
 pub mod dynamics;
+pub mod exp;
 pub mod integrator;
 pub mod params;
 pub mod quadrature;

@@ -3,6 +3,7 @@
 //! the front, and drag.
 
 use super::blast::{ArrivalTime, PeakLaw};
+use super::exp::exp;
 use super::quadrature::Rule;
 
 /// Where the front is relative to one sphere. Within an integration step the phase
@@ -128,7 +129,7 @@ fn gamma2(l: f64) -> f64 {
     } else if l.abs() < 0.5 {
         l * l * horner(&GAMMA2_SERIES, l)
     } else {
-        1.0 - (1.0 + l) * (-l).exp()
+        1.0 - (1.0 + l) * exp(-l)
     }
 }
 
@@ -147,9 +148,9 @@ pub fn planar_integral(s0: f64, kappa: f64, phase: Phase) -> f64 {
         Phase::Ahead => 0.0,
         Phase::Inside => {
             let l = s0 + kappa;
-            (gamma2(l) - kappa * l * (-l).exp()) / (kappa * kappa)
+            (gamma2(l) - kappa * l * exp(-l)) / (kappa * kappa)
         }
-        Phase::Passed => 2.0 * (-s0).exp() * ((1.0 + s0) * sinh_minus_kcosh_over_k2(kappa) + sinh(kappa)),
+        Phase::Passed => 2.0 * exp(-s0) * ((1.0 + s0) * sinh_minus_kcosh_over_k2(kappa) + sinh(kappa)),
     }
 }
 
