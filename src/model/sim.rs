@@ -166,6 +166,11 @@ pub struct Simulation {
     /// serialized: Dewey's peak wind falls with the distance, so no sphere farther out
     /// needs the fit again).
     subsonic_from: f64,
+    /// The smallest and largest scaled distances checked so far (a cache, not serialized).
+    /// A distance between them needs no check: the fits' ranges are intervals, so it is
+    /// outside one only if one of the two is, and that was reported; the peak wind falls
+    /// with the distance, so it is supersonic only if the smaller is.
+    checked: (f64, f64),
     /// A certificate that the blast loads stay below half the running peaks: the time
     /// and the sphere distances of a certifiable bound below 1 / (2 CERT_FACTOR) of the
     /// peaks (a cache, not serialized: where it holds, the bound computed anew would
@@ -244,6 +249,7 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned: 0,
             subsonic_from: f64::INFINITY,
+            checked: (f64::INFINITY, f64::NEG_INFINITY),
             quiet_certificate: Cell::new(None),
             end_distances: None,
             pending_warnings: notes,
@@ -622,7 +628,17 @@ impl Simulation {
         }
     }
 
+    #[inline]
     fn check_scaled_distance(&mut self, s: f64, who: &str, t: f64) {
+        if !(self.checked.0 <= s && s <= self.checked.1) {
+            self.check_new_scaled_distance(s, who, t);
+        }
+    }
+
+    /// [`Simulation::check_scaled_distance`] of a distance outside those checked.
+    #[inline(never)]
+    fn check_new_scaled_distance(&mut self, s: f64, who: &str, t: f64) {
+        self.checked = (self.checked.0.min(s), self.checked.1.max(s));
         let (blast_model, wind_model, sound_speed) = (self.params.blast_model, self.params.wind_model, self.params.sound_speed);
         if blast_model == BlastModel::Sadovskiy && !(SADOVSKIY_RANGE.0..=SADOVSKIY_RANGE.1).contains(&s) {
             self.warn(WARN_SADOVSKIY, || format!(
@@ -811,6 +827,7 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned,
             subsonic_from: f64::INFINITY,
+            checked: (f64::INFINITY, f64::NEG_INFINITY),
             quiet_certificate: Cell::new(None),
             end_distances: None,
             pending_warnings,
