@@ -54,6 +54,12 @@ pub trait System<const N: usize> {
     fn switch(&self, mode: &mut Self::Mode, index: usize, direction: i8);
     /// Projection after every accepted step (e.g. renormalise a quaternion).
     fn project(&self, _y: &mut [f64; N]) {}
+    /// Whether the right-hand side in `mode` is so benign (e.g. no forcing yet) that a step
+    /// cut short to land on an event may be taken with DOPRI5 whatever its length, where
+    /// DOPRI5 would take the full step.
+    fn benign(&self, _mode: &Self::Mode) -> bool {
+        false
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -701,7 +707,9 @@ impl<const N: usize, M: Copy + std::fmt::Debug> Stepper<N, M> {
                     try_multi = false;
                     // (Near the start h is at most EVENT_EDGE of `wanted`.)
                     landing = !low_tried && h <= if low_order_ok { LANDING_LOW_ORDER } else { SEARCHED_LANDING_LOW_ORDER } * wanted;
-                    try_low = landing;
+                    // (Where DOPRI5 would take the full step and the mode is benign, it
+                    // takes the landing too: before the first front arrives.)
+                    try_low = landing || (try_low && sys.benign(&mode));
                 }
             }
             let remaining = t_limit - t;
@@ -1597,6 +1605,59 @@ mod tests {
             let exact = (-0.2f64).exp() + ((2000.0f64 * 0.2002).sin() - (2000.0f64 * 0.2).sin()) / 2000.0;
             assert!((s.y1[0] - exact).abs() < 1e-11, "{} vs {exact}", s.y1[0]);
         }
+    }
+
+    /// [`TwoFronts`], benign before its first event (y' = -y).
+    struct BenignBefore(TwoFronts);
+
+    impl System<1> for BenignBefore {
+        type Mode = u32;
+        fn rhs(&self, t: f64, y: &[f64; 1], mode: &u32, dy: &mut [f64; 1]) {
+            self.0.rhs(t, y, mode, dy)
+        }
+        fn mode_at(&self, t: f64, y: &[f64; 1]) -> u32 {
+            self.0.mode_at(t, y)
+        }
+        fn events(&self, t: f64, y: &[f64; 1], mode: &u32, g: &mut [f64]) {
+            self.0.events(t, y, mode, g)
+        }
+        fn num_events(&self) -> usize {
+            2
+        }
+        fn switch(&self, mode: &mut u32, index: usize, direction: i8) {
+            self.0.switch(mode, index, direction)
+        }
+        fn benign(&self, mode: &u32) -> bool {
+            *mode == 0
+        }
+    }
+
+    #[test]
+    fn a_long_landing_in_a_benign_mode_is_taken_with_dopri5() {
+        // Steps of max_step = 5 ms (DOPRI5, then the Adams pair) before the first event at
+        // 0.2038 s; the step that lands on it is 76 % of the one wanted, more than
+        // LANDING_LOW_ORDER: DOP853 (12 evaluations and more), unless the mode is benign,
+        // when DOPRI5 takes it.
+        let landing = |sys: &dyn Fn(&mut Stepper<1, u32>) -> bool| {
+            let plain = TwoFronts { t_first: 0.2038, gap: 0.01, omega: 2000.0 };
+            let mut s = Stepper::new(&plain, Method::Adaptive { rtol: 1e-11, atol: 1e-11, max_step: 0.005 }, 0.0, [1.0]);
+            let mut before = s.stats;
+            while s.stats.events == 0 {
+                before = s.stats;
+                assert!(sys(&mut s));
+            }
+            assert!((s.t1 - 0.2038).abs() < 1e-15, "{}", s.t1);
+            assert!((s.y1[0] - (-0.2038f64).exp()).abs() < 1e-12, "{}", s.y1[0]);
+            (s.stats.low_order_steps - before.low_order_steps, s.stats.rhs_evaluations - before.rhs_evaluations)
+        };
+        let plain = TwoFronts { t_first: 0.2038, gap: 0.01, omega: 2000.0 };
+        let benign = BenignBefore(TwoFronts { t_first: 0.2038, gap: 0.01, omega: 2000.0 });
+        let (low, evals) = landing(&|s| s.step_with(&plain, 1.0, true).is_ok());
+        assert_eq!(low, 0, "plain: {evals} evaluations");
+        assert!(evals >= 12, "plain: {evals} evaluations");
+        let (low, evals) = landing(&|s| s.step_with(&benign, 1.0, true).is_ok());
+        assert_eq!(low, 1, "benign: {evals} evaluations");
+        assert!(evals <= 7, "benign: {evals} evaluations");
     }
 
     #[test]

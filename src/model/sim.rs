@@ -132,6 +132,10 @@ impl System<N> for Flight<'_> {
     fn project(&self, y: &mut State) {
         normalize_quaternion(y);
     }
+    /// No front has reached a sphere and no wind blows: gravity, thrust and still-air drag.
+    fn benign(&self, mode: &Mode) -> bool {
+        mode.phase.iter().all(|p| *p == Phase::Ahead) && !mode.wind.iter().any(|w| *w)
+    }
 }
 
 /// Validity findings (SPEC 3.6), each reported once.
