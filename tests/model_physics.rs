@@ -97,6 +97,38 @@ fn a_motor_nearer_than_the_subsonic_centre_still_warns_of_supersonic_wind() {
 }
 
 #[test]
+fn a_sphere_leaving_the_sadovskiy_range_mid_run_is_reported_then() {
+    // 1 kg (S = d), no wind (only Sadovskiy's range, S <= 15, applies); the vehicle flies away from
+    // the charge at 20 m/s from 13.5 m. Its spheres are checked from the front's arrival
+    // (about 40 ms, all in range) on; the farthest crosses 15 m after 60 ms, G at 75 ms.
+    // The checks skip distances that cannot warn: the warning still comes at the step
+    // where the first sphere is past 15 m, whatever the communication step.
+    let p = Parameters { blast_x: 0.0, blast_y: 0.0, blast_z: 0.0, initial_x: 13.5, initial_y: 0.0, initial_z: 0.0, initial_vx: 20.0, charge_mass: 1.0, wind_model: quadblast::model::WindModel::None, ..Parameters::default() };
+    let reach = p.arm_length + p.motor_radius;
+    for h in [1e-3, 0.09] {
+        let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
+        assert!(sim.take_warnings().is_empty());
+        let mut warned_at = None;
+        while sim.time() < 0.09 - 1e-12 {
+            let before = sim.outputs().x;
+            sim.advance(h).unwrap();
+            let w = sim.take_warnings();
+            if !w.is_empty() {
+                assert_eq!(w.len(), 1, "{w:?}");
+                assert!(w[0].contains("Sadovskiy"), "{w:?}");
+                let t: f64 = w[0].split("t = ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+                warned_at = Some((t, before, sim.outputs().x));
+            }
+        }
+        let (t, _, _) = warned_at.unwrap_or_else(|| panic!("h = {h}: no warning"));
+        // G's x when the warning was found: within the vehicle's reach of 15 m.
+        let x_then = 13.5 + 20.0 * t;
+        assert!(x_then > 15.0 - reach - 0.02 && x_then < 15.0, "h = {h}: warned at t = {t}, G near x = {x_then}");
+        assert!(t > 0.05, "h = {h}: {t}");
+    }
+}
+
+#[test]
 fn impulse_phases_of_default_case() {
     // SPEC 6: +0.89, -1.03 and +0.14 N s along the initial ray in the impulse's three phases.
     let p = Parameters::default();

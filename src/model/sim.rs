@@ -170,11 +170,10 @@ pub struct Simulation {
     /// serialized: Dewey's peak wind falls with the distance, so no sphere farther out
     /// needs the fit again).
     subsonic_from: f64,
-    /// The smallest and largest scaled distances checked so far (a cache, not serialized).
-    /// A distance between them needs no check: the fits' ranges are intervals, so it is
-    /// outside one only if one of the two is, and that was reported; the peak wind falls
-    /// with the distance, so it is supersonic only if the smaller is.
-    checked: (f64, f64),
+    /// The scaled distances that can raise no warning not yet given (a cache, not
+    /// serialized; empty until the first check): within the range of every fit that has
+    /// not warned, and, until the Mach warning, no nearer than `subsonic_from`.
+    quiet_range: (f64, f64),
     /// A certificate that the blast loads stay below half the running peaks: the time
     /// and the sphere distances of a certifiable bound below 1 / (2 CERT_FACTOR) of the
     /// peaks (a cache, not serialized: where it holds, the bound computed anew would
@@ -253,7 +252,7 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned: 0,
             subsonic_from: f64::INFINITY,
-            checked: (f64::INFINITY, f64::NEG_INFINITY),
+            quiet_range: (f64::INFINITY, f64::NEG_INFINITY),
             quiet_certificate: Cell::new(None),
             end_distances: None,
             pending_warnings: notes,
@@ -634,15 +633,15 @@ impl Simulation {
 
     #[inline]
     fn check_scaled_distance(&mut self, s: f64, who: &str, t: f64) {
-        if !(self.checked.0 <= s && s <= self.checked.1) {
-            self.check_new_scaled_distance(s, who, t);
+        if !(self.quiet_range.0 <= s && s <= self.quiet_range.1) {
+            self.check_scaled_distance_outside(s, who, t);
         }
     }
 
-    /// [`Simulation::check_scaled_distance`] of a distance outside those checked.
+    /// [`Simulation::check_scaled_distance`] of a distance outside the quiet range, which
+    /// it then renews.
     #[inline(never)]
-    fn check_new_scaled_distance(&mut self, s: f64, who: &str, t: f64) {
-        self.checked = (self.checked.0.min(s), self.checked.1.max(s));
+    fn check_scaled_distance_outside(&mut self, s: f64, who: &str, t: f64) {
         let (blast_model, wind_model, sound_speed) = (self.params.blast_model, self.params.wind_model, self.params.sound_speed);
         if blast_model == BlastModel::Sadovskiy && !(SADOVSKIY_RANGE.0..=SADOVSKIY_RANGE.1).contains(&s) {
             self.warn(WARN_SADOVSKIY, || format!(
@@ -670,6 +669,19 @@ impl Simulation {
                 }
             }
         }
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        if blast_model == BlastModel::Sadovskiy && self.warned & WARN_SADOVSKIY == 0 {
+            (lo, hi) = (lo.max(SADOVSKIY_RANGE.0), hi.min(SADOVSKIY_RANGE.1));
+        }
+        if wind_model != WindModel::None {
+            if self.warned & WARN_DEWEY == 0 {
+                (lo, hi) = (lo.max(DEWEY_RANGE.0), hi.min(DEWEY_RANGE.1));
+            }
+            if self.warned & WARN_MACH == 0 {
+                lo = lo.max(self.subsonic_from);
+            }
+        }
+        self.quiet_range = (lo, hi);
     }
 
     fn check_validity_at_start(&mut self) {
@@ -831,7 +843,7 @@ impl Simulation {
             scan: StepMaxima::EMPTY,
             warned,
             subsonic_from: f64::INFINITY,
-            checked: (f64::INFINITY, f64::NEG_INFINITY),
+            quiet_range: (f64::INFINITY, f64::NEG_INFINITY),
             quiet_certificate: Cell::new(None),
             end_distances: None,
             pending_warnings,
