@@ -9,11 +9,13 @@
 //! | `test`  | cargo tests (release), the FMU and its check in the Rust importer, the venv, the Python suite |
 //! | `bench` | the model benchmark, then doStep cost and the fmpy share into `target/bench/model.json` |
 //! | `reference` | `target/fmu/reference.json`: the model crate run directly (the Python suite's reference) |
+//! | `compare` | paired timing of the model at a git revision against the working tree's |
 //!
 //! Plain Rust, no shell scripts: every external program is started with
 //! [`std::process::Command`] and its exit status checked.
 
 mod bench;
+mod compare;
 mod fmu;
 mod platforms;
 mod reference;
@@ -42,7 +44,7 @@ commands:
 
 /// The usage text: the commands above plus those each area module adds.
 fn usage() -> String {
-    [USAGE, robustness::USAGE, platforms::USAGE, users::USAGE].concat()
+    [USAGE, compare::USAGE, robustness::USAGE, platforms::USAGE, users::USAGE].concat()
 }
 
 fn main() -> ExitCode {
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         "test" => test(&project),
         "bench" => bench::bench(&project),
         "reference" => reference::write_reference(&project).map(|_| ()),
+        "compare" => compare::compare(&project, &args[1..]),
         "fuzz" => robustness::fuzz(&project, &args[1..]),
         "leaks" => robustness::leaks(&project, &args[1..]),
         "merge" => platforms::merge(&project, &args[1..]),
