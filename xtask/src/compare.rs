@@ -86,19 +86,19 @@ fn main() {
 }
 "#;
 
-/// Write `text` to `path`, creating its folder.
-fn write(path: &Path, text: &str) -> Result<(), Failure> {
+/// Write `bytes` to `path`, creating its folder.
+fn write(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), Failure> {
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| Failure::new(format!("cannot create {}: {e}", dir.display())))?;
+        util::create_dir(dir)?;
     }
-    std::fs::write(path, text).map_err(|e| Failure::new(format!("cannot write {}: {e}", path.display())))
+    std::fs::write(path, bytes).map_err(|e| Failure::new(format!("cannot write {}: {e}", path.display())))
 }
 
 /// A crate `name` holding `src/model` as its module `model` (sources already in `dir`).
 fn model_crate(dir: &Path, name: &str, nalgebra: &str) -> Result<(), Failure> {
     write(
         &dir.join("Cargo.toml"),
-        &format!("[package]\nname = \"{name}\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n[lib]\npath = \"lib.rs\"\n\n[dependencies]\nnalgebra = {nalgebra}\n"),
+        format!("[package]\nname = \"{name}\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n[lib]\npath = \"lib.rs\"\n\n[dependencies]\nnalgebra = {nalgebra}\n"),
     )?;
     write(&dir.join("lib.rs"), "#[path = \"src/model/mod.rs\"]\npub mod model;\n")
 }
@@ -127,11 +127,7 @@ fn export_revision(project: &Project, rev: &str, dir: &Path) -> Result<(), Failu
         if !out.status.success() {
             return Err(Failure::new(format!("git show {rev}:{file} failed: {}", String::from_utf8_lossy(&out.stderr))));
         }
-        let path = dir.join(file);
-        if let Some(parent) = path.parent() {
-            std::fs::create_dir_all(parent).map_err(|e| Failure::new(format!("cannot create {}: {e}", parent.display())))?;
-        }
-        std::fs::write(&path, &out.stdout).map_err(|e| Failure::new(format!("cannot write {}: {e}", path.display())))?;
+        write(&dir.join(file), &out.stdout)?;
     }
     Ok(())
 }
@@ -140,7 +136,7 @@ fn export_revision(project: &Project, rev: &str, dir: &Path) -> Result<(), Failu
 fn export_working_tree(project: &Project, dir: &Path) -> Result<(), Failure> {
     let from = project.root.join("src/model");
     let to = dir.join("src/model");
-    std::fs::create_dir_all(&to).map_err(|e| Failure::new(format!("cannot create {}: {e}", to.display())))?;
+    util::create_dir(&to)?;
     let entries = std::fs::read_dir(&from).map_err(|e| Failure::new(format!("cannot read {}: {e}", from.display())))?;
     for entry in entries {
         let entry = entry.map_err(|e| Failure::new(format!("cannot read {}: {e}", from.display())))?;

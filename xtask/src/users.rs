@@ -20,10 +20,6 @@ pub const USAGE: &str = "\
           validated with fmpy: target/crosscheck/
 ";
 
-fn create_dir(dir: &Path) -> Result<(), Failure> {
-    std::fs::create_dir_all(dir).map_err(|e| Failure::new(format!("cannot create {}: {e}", dir.display())))
-}
-
 /// A Python script of `examples/` in the venv, with a headless matplotlib.
 fn python_script(project: &Project, python: &Path, script: &str) -> std::process::Command {
     let mut cmd = std::process::Command::new(python);
@@ -57,7 +53,7 @@ pub fn example(project: &Project, args: &[String]) -> Result<(), Failure> {
 /// Runs `examples/control.py`; returns its output folder.
 fn run_control(project: &Project, fmu: &Path, python: &Path, extra: &[&str]) -> Result<PathBuf, Failure> {
     let out = project.target.join("example").join("control");
-    create_dir(&out)?;
+    util::create_dir(&out)?;
     util::banner("example control: cascaded controller in Python, FMU stepped by fmpy at 500 Hz");
     let mut cmd = python_script(project, python, "control.py");
     cmd.arg("--fmu").arg(fmu).arg("--out").arg(&out).args(extra);
@@ -115,7 +111,7 @@ fn write_and_validate_crosscheck(
     let mut dirs = Vec::new();
     for scenario in [crosscheck::default_scenario(), crosscheck::thrust_scenario()] {
         let dir = crosscheck_dir(root, scenario.name)?;
-        create_dir(&dir)?;
+        util::create_dir(&dir)?;
         std::fs::copy(fmu, dir.join(format!("{}.fmu", scenario.name)))
             .map_err(|e| Failure::new(format!("cannot copy {} into {}: {e}", fmu.display(), dir.display())))?;
         for (name, text) in scenario.files()? {

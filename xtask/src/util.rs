@@ -115,6 +115,11 @@ pub fn output(cmd: &mut Command) -> Result<String, Failure> {
     String::from_utf8(out.stdout).map_err(|_| Failure::new(format!("`{shown}` printed non-UTF-8 output")))
 }
 
+/// `create_dir_all` with the folder named in its error.
+pub fn create_dir(dir: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir).map_err(|e| Failure::new(format!("cannot create {}: {e}", dir.display())))
+}
+
 /// Human-readable byte count.
 pub fn size_text(bytes: u64) -> String {
     if bytes >= 1 << 20 {
