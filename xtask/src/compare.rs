@@ -17,7 +17,7 @@ use crate::util::{self, Failure, Project};
 use std::path::Path;
 
 /// The benchmark binary's source: `run_base` and `run_new` are the same code on the two
-/// crates.
+/// crates. `@POSITIONS@` stands for the grid's initial positions.
 const BENCH_MAIN: &str = r#"use std::hint::black_box;
 use std::time::Instant;
 
@@ -25,12 +25,8 @@ macro_rules! runner {
     ($name:ident, $krate:ident) => {
         fn $name(grid: bool) -> f64 {
             use $krate::model::{Parameters, Simulation};
-            let on_ray = |d0: f64, theta: f64, phi: f64| {
-                let (t, f) = (f64::to_radians(theta), f64::to_radians(phi));
-                Parameters { initial_x: d0 * f.sin() * t.cos(), initial_y: d0 * f.sin() * t.sin(), initial_z: d0 * f.cos(), ..Parameters::default() }
-            };
             let cases: Vec<Parameters> = if grid {
-                [2.5, 5.0, 7.5, 10.0, 12.5, 15.0].iter().flat_map(|&d0| (0..6).map(move |i| (d0, i))).map(|(d0, i)| on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64)).collect()
+                GRID_POSITIONS.iter().map(|p| Parameters { initial_x: p[0], initial_y: p[1], initial_z: p[2], ..Parameters::default() }).collect()
             } else {
                 vec![Parameters::default()]
             };
@@ -44,6 +40,10 @@ macro_rules! runner {
         }
     };
 }
+/// SPEC 8.3's 36 cases (`cargo xtask sweep`'s paper grid): the vehicle's initial
+/// positions; everything else is the defaults.
+const GRID_POSITIONS: [[f64; 3]; 36] = @POSITIONS@;
+
 runner!(run_base, model_base);
 runner!(run_new, model_new);
 
@@ -148,6 +148,23 @@ fn export_working_tree(project: &Project, dir: &Path) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The initial positions of the paper grid's cases, as a Rust array literal (`{:?}`
+/// prints each f64 so that it reads back to the same bits). The grid's other
+/// parameters must be the defaults, which both model versions then supply.
+fn grid_positions() -> Result<String, Failure> {
+    let defaults = quadblast::model::Parameters::default();
+    let mut rows = Vec::new();
+    for case in crate::users::sweep::paper_grid().cases {
+        let p = case.parameters();
+        let moved = quadblast::model::Parameters { initial_x: defaults.initial_x, initial_y: defaults.initial_y, initial_z: defaults.initial_z, ..p.clone() };
+        if moved != defaults {
+            return Err(Failure::new(format!("the paper grid's case {} differs from the defaults in more than the position", case.label())));
+        }
+        rows.push(format!("[{:?}, {:?}, {:?}]", p.initial_x, p.initial_y, p.initial_z));
+    }
+    Ok(format!("[{}]", rows.join(", ")))
+}
+
 pub const USAGE: &str = "\
   compare <rev> [rounds]
           paired timing of the model at git revision <rev> against the working tree's
@@ -179,7 +196,7 @@ pub fn compare(project: &Project, args: &[String]) -> Result<(), Failure> {
         &bench.join("Cargo.toml"),
         "[package]\nname = \"compare\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n[dependencies]\nmodel_base = { path = \"../base\" }\nmodel_new = { path = \"../new\" }\n\n[profile.release]\nopt-level = 3\nlto = \"thin\"\ncodegen-units = 1\n\n[workspace]\n",
     )?;
-    write(&bench.join("src/main.rs"), BENCH_MAIN)?;
+    write(&bench.join("src/main.rs"), BENCH_MAIN.replace("@POSITIONS@", &grid_positions()?))?;
     if let Ok(lock) = std::fs::read_to_string(project.root.join("Cargo.lock")) {
         write(&bench.join("Cargo.lock"), &lock)?;
     }
