@@ -1,7 +1,7 @@
 //! The model against the SPEC's figures and the physics it must obey (issue 2).
 
 use quadblast::model::single_sphere::{displacement, SphereCase};
-use quadblast::model::{calculated, Parameters, Simulation};
+use quadblast::model::{calculated, paper_grid, Parameters, Simulation};
 
 fn run(p: &Parameters, h: f64, t_end: f64) -> Simulation {
     let mut sim = Simulation::new(p, 0.0, [4.905; 4], None, Some(t_end)).expect("valid parameters");
@@ -29,12 +29,6 @@ fn assert_close(a: &Simulation, b: &Simulation, rel: f64, abs: f64, what: &str) 
     for ((name, x), (_, y)) in state(a).into_iter().zip(state(b)) {
         assert!((x - y).abs() <= rel * y.abs() + abs, "{what}: {name} = {x:e} vs {y:e}");
     }
-}
-
-/// Initial position at standoff d0 on the ray (theta_B, phi_B) in degrees (SPEC 8.3).
-fn on_ray(d0: f64, theta: f64, phi: f64) -> Parameters {
-    let (t, f) = (theta.to_radians(), phi.to_radians());
-    Parameters { initial_x: d0 * f.sin() * t.cos(), initial_y: d0 * f.sin() * t.sin(), initial_z: d0 * f.cos(), ..Parameters::default() }
 }
 
 #[test]
@@ -153,7 +147,7 @@ fn impulse_phases_of_default_case() {
 fn convergence_and_step_independence() {
     // SPEC 6: default settings within 1e-8 relative (1e-10 absolute) of a converged
     // solution, and communication steps from 1e-5 to 9e-2 s agree to 1e-8.
-    for (name, p) in [("default", Parameters::default()), ("d0 = 2.5 m, case 1", on_ray(2.5, 90.0, 150.0))] {
+    for (name, p) in [("default", Parameters::default()), ("d0 = 2.5 m, case 1", Parameters::default().on_paper_ray(2.5, 1))] {
         let converged = run(&Parameters { solver_tolerance: 1e-13, ..p.clone() }, 1e-3, 0.09);
         let reference = run(&p, 1e-4, 0.09);
         assert_close(&reference, &converged, 1e-8, 1e-10, name);
@@ -182,7 +176,7 @@ fn without_a_stop_time_the_step_sequence_ignores_the_host() {
 
 #[test]
 fn the_hardest_case_rotates_tens_of_degrees() {
-    let sim = run(&on_ray(2.5, 90.0, 150.0), 1e-4, 0.09);
+    let sim = run(&Parameters::default().on_paper_ray(2.5, 1), 1e-4, 0.09);
     let o = sim.outputs();
     assert!(o.roll.to_degrees().abs() > 20.0, "roll {} deg", o.roll.to_degrees());
 }
@@ -235,7 +229,7 @@ fn torque_free_tumbling_conserves_momentum_and_energy() {
 #[test]
 fn charge_straight_above_gives_no_moment_and_no_lateral_motion() {
     // Case 6 of SPEC 8.3: phi_B = 0, the vehicle directly below the charge.
-    let p = on_ray(5.0, -60.0, 0.0);
+    let p = Parameters::default().on_paper_ray(5.0, 6);
     let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
     let mut max_moment: f64 = 0.0;
     for _ in 0..900 {
@@ -292,16 +286,14 @@ fn paper_grid_meets_the_accuracy_target() {
     // nearly zero (rates across the ray, the impulse's small net) are where the absolute
     // floor bites, so the worst ratio error / allowance is reported.
     let mut worst = (0.0_f64, String::new());
-    for d0 in [2.5, 5.0, 7.5, 10.0, 12.5, 15.0] {
-        for i in 0..6 {
-            let p = on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64);
-            let converged = run(&Parameters { solver_tolerance: 1e-14, ..p.clone() }, 0.09, 0.09);
-            let default = run(&p, 0.09, 0.09);
-            for ((name, x), (_, y)) in state(&default).into_iter().zip(state(&converged)) {
-                let ratio = (x - y).abs() / (1e-8 * y.abs() + 1e-10);
-                if ratio > worst.0 {
-                    worst = (ratio, format!("d0 = {d0} m, case {}: {name} = {x:e} vs converged {y:e}", i + 1));
-                }
+    for (d0, i) in paper_grid() {
+        let p = Parameters::default().on_paper_ray(d0, i);
+        let converged = run(&Parameters { solver_tolerance: 1e-14, ..p.clone() }, 0.09, 0.09);
+        let default = run(&p, 0.09, 0.09);
+        for ((name, x), (_, y)) in state(&default).into_iter().zip(state(&converged)) {
+            let ratio = (x - y).abs() / (1e-8 * y.abs() + 1e-10);
+            if ratio > worst.0 {
+                worst = (ratio, format!("d0 = {d0} m, case {i}: {name} = {x:e} vs converged {y:e}"));
             }
         }
     }
@@ -313,16 +305,13 @@ fn paper_grid_meets_the_accuracy_target() {
 fn paper_grid_runs() {
     // The paper's 36 cases (SPEC 8.3): everything finite, roll rates largest near the charge.
     let mut roll_rates = Vec::new();
-    for d0 in [2.5, 5.0, 7.5, 10.0, 12.5, 15.0] {
-        for i in 0..6 {
-            let p = on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64);
-            let sim = run(&p, 0.09, 0.09);
-            let o = sim.outputs();
-            assert!(state(&sim).iter().all(|(_, v)| v.is_finite()));
-            assert!(o.peak_blast_force > 0.0);
-            if i == 0 {
-                roll_rates.push(o.p.abs());
-            }
+    for (d0, i) in paper_grid() {
+        let sim = run(&Parameters::default().on_paper_ray(d0, i), 0.09, 0.09);
+        let o = sim.outputs();
+        assert!(state(&sim).iter().all(|(_, v)| v.is_finite()));
+        assert!(o.peak_blast_force > 0.0);
+        if i == 1 {
+            roll_rates.push(o.p.abs());
         }
     }
     assert!(roll_rates.windows(2).all(|w| w[0] > w[1]), "{roll_rates:?}");

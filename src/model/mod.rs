@@ -15,7 +15,7 @@ pub mod sphere;
 pub mod tableau;
 pub mod vehicle;
 
-pub use params::{BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel};
+pub use params::{paper_direction, paper_grid, BlastModel, ParamError, Parameters, SolverKind, WaveGeometry, WindModel, PAPER_STANDOFFS};
 pub mod sim;
 pub mod single_sphere;
 pub use sim::{calculated, decode_parameters, encode_parameters, initial_outputs, Calculated, ModelError, Outputs, Simulation};

@@ -95,6 +95,25 @@ pub struct Parameters {
 pub const DEFAULT_INITIAL_Y: f64 = 2.5;
 /// -5 cos(30 deg) = -2.5 sqrt(3).
 pub const DEFAULT_INITIAL_Z: f64 = -4.330127018922193;
+/// The paper's standoffs d0 (SPEC 8.3), m.
+pub const PAPER_STANDOFFS: [f64; 6] = [2.5, 5.0, 7.5, 10.0, 12.5, 15.0];
+
+/// The paper's direction case i = 1..=6 (SPEC 8.3), (theta_B, phi_B) in degrees:
+/// (90 - 30 (i - 1), 150 - 30 (i - 1)); case 1 is the default scenario's ray, case 6
+/// (phi_B = 0) directly below the charge.
+pub fn paper_direction(i: usize) -> (f64, f64) {
+    assert!((1..=6).contains(&i), "the paper's direction cases are 1 to 6, not {i}");
+    let k = (i - 1) as f64;
+    (90.0 - 30.0 * k, 150.0 - 30.0 * k)
+}
+
+/// The paper's 36 cases (SPEC 8.3) as (d0, direction case i): standoff outer, case inner.
+/// With [`Parameters::on_paper_ray`], the one definition of the grid that the tests,
+/// the benchmark and the sweep share.
+pub fn paper_grid() -> impl Iterator<Item = (f64, usize)> {
+    PAPER_STANDOFFS.into_iter().flat_map(|d0| (1..=6).map(move |i| (d0, i)))
+}
+
 /// Hover thrust per rotor for the default vehicle, m g / 4 (SPEC 5).
 pub const HOVER_THRUST: f64 = 4.905;
 /// Default relative (and absolute) tolerance of the adaptive solver: meets SPEC 6 on all
@@ -217,6 +236,22 @@ impl Range {
 }
 
 impl Parameters {
+    /// These parameters with the vehicle's initial position d0 from the origin (where
+    /// SPEC 8.3 puts the charge) on the ray (theta_B, phi_B), in degrees: d0 (sin phi_B
+    /// cos theta_B, sin phi_B sin theta_B, cos phi_B), phi_B from +z_I (down) and
+    /// theta_B in the x-y plane from +x.
+    pub fn on_ray(self, d0: f64, theta_b: f64, phi_b: f64) -> Parameters {
+        let (t, f) = (theta_b.to_radians(), phi_b.to_radians());
+        Parameters { initial_x: d0 * f.sin() * t.cos(), initial_y: d0 * f.sin() * t.sin(), initial_z: d0 * f.cos(), ..self }
+    }
+
+    /// These parameters with the vehicle at d0 on the paper's direction case i
+    /// ([`paper_direction`]).
+    pub fn on_paper_ray(self, d0: f64, i: usize) -> Parameters {
+        let (theta_b, phi_b) = paper_direction(i);
+        self.on_ray(d0, theta_b, phi_b)
+    }
+
     /// The real-valued parameters with their allowed range, in the order they are checked.
     fn ranges(&self) -> [(&'static str, f64, Range); 39] {
         use Range::*;
@@ -293,6 +328,34 @@ mod tests {
     #[test]
     fn defaults_are_valid() {
         Parameters::default().validate().unwrap();
+    }
+
+    #[test]
+    fn paper_grid_follows_spec_8_3() {
+        let g: Vec<(f64, usize)> = paper_grid().collect();
+        assert_eq!(g.len(), 36);
+        assert_eq!([g[0], g[5], g[6], g[35]], [(2.5, 1), (2.5, 6), (5.0, 1), (15.0, 6)]);
+        assert_eq!((paper_direction(1), paper_direction(4), paper_direction(6)), ((90.0, 150.0), (0.0, 60.0), (-60.0, 0.0)));
+        // Case 1 at 5 m is the default scenario's position (to rounding); case 6 is straight below.
+        let (d, p) = (Parameters::default(), Parameters::default().on_paper_ray(5.0, 1));
+        for (a, b) in [(p.initial_x, d.initial_x), (p.initial_y, d.initial_y), (p.initial_z, d.initial_z)] {
+            assert!((a - b).abs() < 1e-15, "{a} against the default {b}");
+        }
+        let below = Parameters::default().on_paper_ray(7.5, 6);
+        assert_eq!((below.initial_x, below.initial_y, below.initial_z), (0.0, 0.0, 7.5));
+        // Every case d0 from the charge, and nothing else moved.
+        for (d0, i) in g {
+            let p = Parameters { charge_mass: 3.0, ..Parameters::default() }.on_paper_ray(d0, i);
+            let r = (p.initial_x.powi(2) + p.initial_y.powi(2) + p.initial_z.powi(2)).sqrt();
+            assert!((r - d0).abs() <= 4.0 * f64::EPSILON * d0, "case {i} at {d0} m: {r} m");
+            assert_eq!(Parameters { initial_x: 0.0, initial_y: 0.0, initial_z: 0.0, charge_mass: 10.0, ..p }, Parameters { initial_x: 0.0, initial_y: 0.0, initial_z: 0.0, ..d.clone() });
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "direction cases are 1 to 6, not 7")]
+    fn a_direction_case_outside_the_grid_is_refused() {
+        paper_direction(7);
     }
 
     #[test]

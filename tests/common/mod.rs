@@ -373,13 +373,11 @@ pub fn model_output_bits(sim: &quadblast::model::Simulation) -> Vec<u64> {
         .collect()
 }
 
-/// A 36-case grid scenario (SPEC 8.3): d0 in {2.5 .. 15} m, ray i in 1..6.
+/// Case k (0..36) of the paper's grid (SPEC 8.3): its d0 and initial position.
 pub fn grid_case(k: usize) -> (f64, [f64; 3]) {
-    let d0 = 2.5 * (1 + k / 6) as f64;
-    let i = (k % 6) as f64;
-    let theta = (90.0 - 30.0 * i).to_radians();
-    let phi = (150.0 - 30.0 * i).to_radians();
-    (d0, [d0 * phi.sin() * theta.cos(), d0 * phi.sin() * theta.sin(), d0 * phi.cos()])
+    let (d0, i) = quadblast::model::paper_grid().nth(k).expect("the paper's grid has 36 cases");
+    let p = quadblast::model::Parameters::default().on_paper_ray(d0, i);
+    (d0, [p.initial_x, p.initial_y, p.initial_z])
 }
 
 /// Runs one grid case through the FMU: 90 ms at h = 1e-4, outputs after every 10th step.

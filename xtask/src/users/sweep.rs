@@ -20,21 +20,13 @@
 
 use crate::util::{Failure, Project};
 use indicatif::{ProgressBar, ProgressStyle};
-use quadblast::model::{Outputs, Parameters, Simulation};
+use quadblast::model::{paper_direction, Outputs, Parameters, Simulation, PAPER_STANDOFFS};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-/// The paper's distances (SPEC 8.3).
-pub const PAPER_D0: [f64; 6] = [2.5, 5.0, 7.5, 10.0, 12.5, 15.0];
-
-/// The paper's angle case i = 1..6: (theta_B, phi_B) = (90 - 30(i-1), 150 - 30(i-1)) deg.
-pub fn paper_case(i: usize) -> (f64, f64) {
-    let k = (i - 1) as f64;
-    (90.0 - 30.0 * k, 150.0 - 30.0 * k)
-}
 
 /// One case of a grid (angles in degrees).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,17 +43,14 @@ impl Case {
     /// The model parameters of this case: defaults, charge at the origin, vehicle at
     /// d0 along the ray, hovering.
     pub fn parameters(&self) -> Parameters {
-        let (t, p) = (self.theta_b.to_radians(), self.phi_b.to_radians());
         Parameters {
             charge_mass: self.w,
             body_drag_coefficient: self.c_d,
             motor_drag_coefficient: self.c_d,
             air_density: self.rho,
-            initial_x: self.d0 * p.sin() * t.cos(),
-            initial_y: self.d0 * p.sin() * t.sin(),
-            initial_z: self.d0 * p.cos(),
             ..Parameters::default()
         }
+        .on_ray(self.d0, self.theta_b, self.phi_b)
     }
 
     pub fn label(&self) -> String {
@@ -85,18 +74,9 @@ pub struct Grid {
 pub fn paper_grid() -> Grid {
     let p = Parameters::default();
     let mut cases = Vec::new();
-    for d0 in PAPER_D0 {
-        for i in 1..=6 {
-            let (theta_b, phi_b) = paper_case(i);
-            cases.push(Case {
-                d0,
-                theta_b,
-                phi_b,
-                w: p.charge_mass,
-                c_d: p.body_drag_coefficient,
-                rho: p.air_density,
-            });
-        }
+    for (d0, i) in quadblast::model::paper_grid() {
+        let (theta_b, phi_b) = paper_direction(i);
+        cases.push(Case { d0, theta_b, phi_b, w: p.charge_mass, c_d: p.body_drag_coefficient, rho: p.air_density });
     }
     Grid { name: "paper".into(), cases, stop_time: 0.09, step: 1e-4 }
 }
@@ -104,7 +84,7 @@ pub fn paper_grid() -> Grid {
 /// The paper's Figure 14 grid: C_D and rho each 1.0, 1.1, ..., 1.5 times nominal, d0 = 5 m, case 1.
 pub fn drag_grid() -> Grid {
     let p = Parameters::default();
-    let (theta_b, phi_b) = paper_case(1);
+    let (theta_b, phi_b) = paper_direction(1);
     let mut cases = Vec::new();
     for i in 0..6 {
         for j in 0..6 {
@@ -197,7 +177,7 @@ pub fn parse_grid(file: &str, text: &str) -> Result<Grid, Failure> {
     let get = |key: &str, default: Vec<f64>| -> Result<Vec<f64>, Failure> {
         obj.get(key).map_or(Ok(default), |v| values(file, key, v))
     };
-    let d0 = get("d0", PAPER_D0.to_vec())?;
+    let d0 = get("d0", PAPER_STANDOFFS.to_vec())?;
     let w = get("W", vec![p.charge_mass])?;
     let c_d = get("C_D", vec![p.body_drag_coefficient])?;
     let rho = get("rho", vec![p.air_density])?;
@@ -220,11 +200,11 @@ pub fn parse_grid(file: &str, text: &str) -> Result<Grid, Failure> {
                 .collect::<Result<_, _>>()?
         }
         None if obj.contains_key("theta_B") || obj.contains_key("phi_B") => {
-            let theta = get("theta_B", vec![paper_case(1).0])?;
-            let phi = get("phi_B", vec![paper_case(1).1])?;
+            let theta = get("theta_B", vec![paper_direction(1).0])?;
+            let phi = get("phi_B", vec![paper_direction(1).1])?;
             theta.iter().flat_map(|&t| phi.iter().map(move |&f| (t, f))).collect()
         }
-        None => (1..=6).map(paper_case).collect(),
+        None => (1..=6).map(paper_direction).collect(),
     };
     let positive = |key: &str, v: &[f64], strict: bool| -> Result<(), Failure> {
         match v.iter().find(|&&x| if strict { x <= 0.0 } else { x < 0.0 }) {
@@ -515,8 +495,6 @@ mod tests {
 
     #[test]
     fn paper_cases_follow_spec() {
-        assert_eq!(paper_case(1), (90.0, 150.0));
-        assert_eq!(paper_case(6), (-60.0, 0.0));
         let g = paper_grid();
         assert_eq!(g.cases.len(), 36);
         let p = g.cases[6].parameters(); // d0 = 5, case 1: the default position
