@@ -1,11 +1,12 @@
 //! Model benchmarks (issue 2), run by `cargo xtask bench` (or `cargo bench --bench model`).
-//! Writes target/bench/model.json: medians over repeated runs, one core.
+//! Writes target/bench/model.json: medians over interleaved rounds (about 10 s; env
+//! QUADBLAST_BENCH_SECONDS sets it), one core, with each quantity's spread.
 
 use quadblast::model::blast::friedlander;
 use quadblast::model::dynamics::{initial_state, Model, N};
 use quadblast::model::quadrature::Rule;
 use quadblast::model::sphere::{planar_force, planar_phase, CentreBlast};
-use quadblast::model::{Parameters, Simulation};
+use quadblast::model::{paper_grid, Parameters, Simulation};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -13,26 +14,63 @@ use std::time::Instant;
 /// a busy machine.
 const BUSY_WARNING: f64 = 0.1;
 
-fn median(mut v: Vec<f64>) -> f64 {
+/// The q-quantile (0 <= q <= 1) of `v`, interpolated between order statistics.
+fn quantile(v: &[f64], q: f64) -> f64 {
+    let mut v = v.to_vec();
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    let x = q * (v.len() - 1) as f64;
+    let (i, f) = (x.floor() as usize, x - x.floor());
+    if i + 1 < v.len() { v[i] + f * (v[i + 1] - v[i]) } else { v[i] }
 }
 
-/// Seconds per call of `f`, median over `runs` batches of `batch` calls.
-fn time_it(runs: usize, batch: usize, mut f: impl FnMut()) -> f64 {
-    for _ in 0..batch.min(10) {
-        f();
+/// Wall time of the interleaved rounds unless QUADBLAST_BENCH_SECONDS sets it, and the
+/// fewest rounds taken however short that is.
+const DEFAULT_SECONDS: f64 = 10.0;
+const MIN_ROUNDS: usize = 25;
+
+/// One timed quantity: `batch` calls of `f` per round, the seconds per call of each round.
+struct Timed<'a> {
+    key: &'static str,
+    batch: usize,
+    f: Box<dyn FnMut() + 'a>,
+    samples: Vec<f64>,
+}
+
+impl<'a> Timed<'a> {
+    fn new(key: &'static str, batch: usize, f: impl FnMut() + 'a) -> Timed<'a> {
+        Timed { key, batch, f: Box::new(f), samples: Vec::new() }
     }
-    let mut v = Vec::with_capacity(runs);
-    for _ in 0..runs {
+
+    fn round(&mut self, record: bool) {
         let t = Instant::now();
-        for _ in 0..batch {
-            f();
+        for _ in 0..self.batch {
+            (self.f)();
         }
-        v.push(t.elapsed().as_secs_f64() / batch as f64);
+        if record {
+            self.samples.push(t.elapsed().as_secs_f64() / self.batch as f64);
+        }
     }
-    median(v)
+}
+
+/// Runs every quantity once per round, round after round, for `seconds` (and at least
+/// MIN_ROUNDS rounds; one untimed round first). The machine's speed drifts by up to 2x
+/// in states that last about 1-5 s (README, Speed): timed one after the other, each
+/// quantity's median would be that of whatever state its fraction of a second fell in,
+/// and one quantity could be timed fast and the next slow. Interleaved over many states,
+/// every median is the machine's typical state, and all of them the same one.
+fn interleaved(timed: &mut [Timed], seconds: f64) -> usize {
+    for t in timed.iter_mut() {
+        t.round(false);
+    }
+    let start = Instant::now();
+    let mut rounds = 0;
+    while rounds < MIN_ROUNDS || start.elapsed().as_secs_f64() < seconds {
+        for t in timed.iter_mut() {
+            t.round(true);
+        }
+        rounds += 1;
+    }
+    rounds
 }
 
 /// CPU time on this machine while a measurement ran, from /proc (Linux; None elsewhere):
@@ -77,11 +115,6 @@ impl CpuSnapshot {
     }
 }
 
-fn on_ray(d0: f64, theta: f64, phi: f64) -> Parameters {
-    let (t, f) = (theta.to_radians(), phi.to_radians());
-    Parameters { initial_x: d0 * f.sin() * t.cos(), initial_y: d0 * f.sin() * t.sin(), initial_z: d0 * f.cos(), ..Parameters::default() }
-}
-
 fn scenario(p: &Parameters, h: f64) -> f64 {
     let mut sim = Simulation::new(p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
     let n = (0.09 / h).round() as usize;
@@ -92,21 +125,18 @@ fn scenario(p: &Parameters, h: f64) -> f64 {
 }
 
 fn main() {
-    let runs = 25;
+    let seconds = match std::env::var("QUADBLAST_BENCH_SECONDS") {
+        Ok(s) => match s.parse::<f64>() {
+            Ok(v) if v.is_finite() && v >= 0.0 => v,
+            _ => {
+                eprintln!("QUADBLAST_BENCH_SECONDS = {s:?} is not a number of seconds >= 0");
+                std::process::exit(2);
+            }
+        },
+        Err(_) => DEFAULT_SECONDS,
+    };
     let p = Parameters::default();
     let cpus = std::thread::available_parallelism().map_or(1.0, |n| n.get() as f64);
-    // (The scenario's timings come first: the run's start is theirs.)
-    let whole_run = CpuSnapshot::now();
-
-    // One 90-ms default scenario: one communication step of 90 ms, and 900 steps of 0.1 ms.
-    // (101 batches: a median over some 0.2 s, not over one 50-ms burst of the machine.)
-    let t_scenario = time_it(101, 4, || {
-        black_box(scenario(black_box(&p), 0.09));
-    });
-    let t_scenario_900 = time_it(101, 4, || {
-        black_box(scenario(black_box(&p), 1e-4));
-    });
-    let scenario_load = whole_run.and_then(|s| s.since(cpus));
     let stats = {
         let mut sim = Simulation::new(&p, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
         sim.advance(0.09).unwrap();
@@ -120,9 +150,6 @@ fn main() {
     y[3] = 0.3;
     let mode = model.mode_at(t_mid, &y);
     let mut dy = [0.0; N];
-    let t_rhs = time_it(runs, 20000, || {
-        black_box(model.rhs(black_box(t_mid), black_box(&y), &[4.905; 4], &mode, &mut dy));
-    });
 
     // Closed-form sphere force against the paper's 100-node trapezoid in gamma (SPEC 4.1 case).
     let (r, c, ps, tau) = (0.15, 343.0, 1e4, 1e-3);
@@ -160,42 +187,74 @@ fn main() {
     let err = |f: &dyn Fn(f64) -> f64| grid.iter().map(|&t| (f(t) - exact(t)).abs()).fold(0.0, f64::max) / max_exact;
     let err_closed = err(&closed);
     let err_trap = err(&trapezoid);
-    let mut k = 0usize;
-    let t_closed = time_it(runs, 20000, || {
-        k = (k + 1) % grid.len();
-        black_box(closed(black_box(grid[k])));
-    });
-    let t_trap = time_it(runs, 2000, || {
-        k = (k + 1) % grid.len();
-        black_box(trapezoid(black_box(grid[k])));
-    });
 
     // The paper's 36 cases (SPEC 8.3), one 90-ms step each.
-    let cases: Vec<Parameters> = [2.5, 5.0, 7.5, 10.0, 12.5, 15.0]
-        .iter()
-        .flat_map(|&d0| (0..6).map(move |i| on_ray(d0, 90.0 - 30.0 * i as f64, 150.0 - 30.0 * i as f64)))
-        .collect();
+    let cases: Vec<Parameters> = paper_grid().map(|(d0, i)| Parameters::default().on_paper_ray(d0, i)).collect();
     let grid_stats = cases.iter().fold((0u64, 0u64, 0u64, 0u64), |acc, c| {
         let mut sim = Simulation::new(c, 0.0, [4.905; 4], None, Some(0.09)).unwrap();
         sim.advance(0.09).unwrap();
         let s = sim.stats();
         (acc.0 + s.rhs_evaluations, acc.1 + s.accepted, acc.2 + s.low_order_steps, acc.3 + s.multistep_steps)
     });
-    let grid_start = CpuSnapshot::now();
-    let t_grid = time_it(runs.min(21), 1, || {
-        for c in &cases {
-            black_box(scenario(c, 0.09));
-        }
-    });
-    let grid_load = grid_start.and_then(|s| s.since(cpus));
+
+    // A round takes about 20 ms: a few ms for each quantity, one pass over the grid.
+    let (mut k_closed, mut k_trap) = (0usize, 0usize);
+    let mut timed = [
+        // One 90-ms default scenario: one communication step of 90 ms, and 900 steps of 0.1 ms.
+        Timed::new("scenario_90ms_s", 4, || {
+            black_box(scenario(black_box(&p), 0.09));
+        }),
+        Timed::new("scenario_90ms_900_steps_s", 4, || {
+            black_box(scenario(black_box(&p), 1e-4));
+        }),
+        Timed::new("rhs_evaluation_s", 2000, || {
+            black_box(model.rhs(black_box(t_mid), black_box(&y), &[4.905; 4], &mode, &mut dy));
+        }),
+        Timed::new("sphere_force_closed_form_s", 20000, || {
+            k_closed = (k_closed + 1) % grid.len();
+            black_box(closed(black_box(grid[k_closed])));
+        }),
+        Timed::new("sphere_force_trapezoid_100_s", 200, || {
+            k_trap = (k_trap + 1) % grid.len();
+            black_box(trapezoid(black_box(grid[k_trap])));
+        }),
+        Timed::new("grid_36_cases_s", 1, || {
+            for c in &cases {
+                black_box(scenario(c, 0.09));
+            }
+        }),
+    ];
+    let whole_run = CpuSnapshot::now();
+    let started = Instant::now();
+    let rounds = interleaved(&mut timed, seconds);
+    let wall = started.elapsed().as_secs_f64();
     let run_load = whole_run.and_then(|s| s.since(cpus));
     let load_json = |l: Option<(f64, f64)>| l.map_or(serde_json::Value::Null, |(other, steal)| serde_json::json!({"other_processes_cpus": other, "steal_cpus": steal}));
 
+    let targets = [("scenario_90ms_s", 0.5e-3), ("grid_36_cases_s", 20e-3)];
+    let median_of = |key: &str| timed.iter().find(|t| t.key == key).map(|t| quantile(&t.samples, 0.5)).unwrap();
+    let mut spread = serde_json::Map::new();
+    for t in &timed {
+        let s = &t.samples;
+        let mut e = serde_json::json!({
+            "min": quantile(s, 0.0), "quartile_1": quantile(s, 0.25), "median": quantile(s, 0.5),
+            "quartile_3": quantile(s, 0.75), "decile_9": quantile(s, 0.9), "max": quantile(s, 1.0), "calls_per_round": t.batch,
+        });
+        if let Some(&(_, target)) = targets.iter().find(|(k, _)| *k == t.key) {
+            e["share_of_rounds_within_target"] = (s.iter().filter(|&&v| v <= target).count() as f64 / s.len() as f64).into();
+        }
+        spread.insert(t.key.into(), e);
+    }
+    let t_scenario = median_of("scenario_90ms_s");
+    let (t_closed, t_trap) = (median_of("sphere_force_closed_form_s"), median_of("sphere_force_trapezoid_100_s"));
+
     let paper_simulink = 1.098;
     let json = serde_json::json!({
-        "machine": "one core; medians over >= 20 runs",
+        "machine": "one core; medians over interleaved rounds (every quantity timed once per round, round after round)",
+        "rounds": rounds,
+        "rounds_wall_s": wall,
         "scenario_90ms_s": t_scenario,
-        "scenario_90ms_900_steps_s": t_scenario_900,
+        "scenario_90ms_900_steps_s": median_of("scenario_90ms_900_steps_s"),
         "speedup_vs_paper_simulink": paper_simulink / t_scenario,
         "paper_simulink_mean_s": paper_simulink,
         "scenario_rhs_evaluations": stats.rhs_evaluations,
@@ -204,24 +263,23 @@ fn main() {
         "scenario_events": stats.events,
         "scenario_steps_low_order": stats.low_order_steps,
         "scenario_steps_multistep": stats.multistep_steps,
-        "rhs_evaluation_s": t_rhs,
+        "rhs_evaluation_s": median_of("rhs_evaluation_s"),
         "sphere_force_closed_form_s": t_closed,
         "sphere_force_trapezoid_100_s": t_trap,
         "closed_form_speedup": t_trap / t_closed,
         "closed_form_max_error_rel": err_closed,
         "trapezoid_max_error_rel": err_trap,
-        "grid_36_cases_s": t_grid,
+        "grid_36_cases_s": median_of("grid_36_cases_s"),
         "grid_rhs_evaluations": grid_stats.0,
         "grid_steps_accepted": grid_stats.1,
         "grid_steps_low_order": grid_stats.2,
         "grid_steps_multistep": grid_stats.3,
         "targets": {"scenario_90ms_s": 0.5e-3, "grid_36_cases_s": 20e-3, "closed_form_speedup": 10.0},
+        "spread": spread,
         "machine_load": {
             "cpus": cpus,
-            "note": "CPU time of other processes and the hypervisor's steal during the measurements, in CPUs (from /proc; null where unavailable)",
+            "note": "CPU time of other processes and the hypervisor's steal during the rounds, in CPUs (from /proc; null where unavailable)",
             "whole_run": load_json(run_load),
-            "scenario_90ms": load_json(scenario_load),
-            "grid_36_cases": load_json(grid_load),
         },
     });
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
@@ -234,8 +292,7 @@ fn main() {
     println!("{}", serde_json::to_string_pretty(&doc["model"]).unwrap());
     println!("written {}", path.display());
     if let Some((other, steal)) = run_load {
-        // (Steal comes and goes in bursts, which the medians mostly pass over; another
-        // process on the other vCPU slows every run.)
+        // Another process on the other vCPU slows every round.
         if other > BUSY_WARNING {
             println!(
                 "warning: other processes used {other:.2} CPU of this {cpus}-CPU machine during the benchmark (the hypervisor took {steal:.2}): \
