@@ -14,10 +14,8 @@ use std::time::Instant;
 /// a busy machine.
 const BUSY_WARNING: f64 = 0.1;
 
-/// The q-quantile (0 <= q <= 1) of `v`, interpolated between order statistics.
+/// The q-quantile (0 <= q <= 1) of the ascending `v`, interpolated between order statistics.
 fn quantile(v: &[f64], q: f64) -> f64 {
-    let mut v = v.to_vec();
-    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
     let x = q * (v.len() - 1) as f64;
     let (i, f) = (x.floor() as usize, x - x.floor());
     if i + 1 < v.len() { v[i] + f * (v[i + 1] - v[i]) } else { v[i] }
@@ -28,7 +26,8 @@ fn quantile(v: &[f64], q: f64) -> f64 {
 const DEFAULT_SECONDS: f64 = 10.0;
 const MIN_ROUNDS: usize = 25;
 
-/// One timed quantity: `batch` calls of `f` per round, the seconds per call of each round.
+/// One timed quantity: `batch` calls of `f` per round, the seconds per call of each round
+/// (in ascending order once [`interleaved`] returns).
 struct Timed<'a> {
     key: &'static str,
     batch: usize,
@@ -69,6 +68,9 @@ fn interleaved(timed: &mut [Timed], seconds: f64) -> usize {
             t.round(true);
         }
         rounds += 1;
+    }
+    for t in timed.iter_mut() {
+        t.samples.sort_by(f64::total_cmp);
     }
     rounds
 }
