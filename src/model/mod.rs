@@ -13,10 +13,12 @@ pub mod events;
 pub mod exp;
 pub mod integrator;
 pub mod kingery_bulmash;
+pub(crate) mod maximum;
 pub mod params;
 pub mod quadrature;
 pub mod sphere;
 pub mod tableau;
+pub mod validity;
 pub mod vehicle;
 
 pub use params::{paper_direction, paper_grid, BlastModel, BurstType, ParamError, Parameters, SolverKind, WaveGeometry, WindModel, PAPER_STANDOFFS};

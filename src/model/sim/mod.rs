@@ -12,6 +12,7 @@ use super::dynamics::{self, Loads, Mode, Model, State, N, NE};
 use super::integrator::{Method, StepError, Stepper, System};
 use super::params::{ParamError, Parameters, SolverKind};
 use super::sphere::Phase;
+use super::validity::Validity;
 use super::vehicle::SPHERE_NAMES;
 use nalgebra::Vector3;
 use peaks::StepMaxima;
@@ -132,15 +133,8 @@ pub struct Simulation {
     /// Local maxima of the current internal step (a cache: recomputed from the step's
     /// dense output when missing, so it is not serialized).
     scan: StepMaxima,
-    warned: u16,
-    /// The smallest scaled distance whose peak wind was found subsonic (a cache, not
-    /// serialized: Dewey's peak wind falls with the distance, so no sphere farther out
-    /// needs the fit again).
-    subsonic_from: f64,
-    /// The scaled distances that can raise no warning not yet given (a cache, not
-    /// serialized; empty until the first check): within the range of every fit that has
-    /// not warned, and, until the Mach warning, no nearer than `subsonic_from`.
-    quiet_range: (f64, f64),
+    /// The validity warnings given and pending (SPEC 3.6).
+    validity: Validity,
     /// A certificate that the blast loads stay below half the running peaks: the time
     /// and the sphere distances of a certifiable bound below 1 / (2 CERT_FACTOR) of the
     /// peaks (a cache, not serialized: where it holds, the bound computed anew would
@@ -150,7 +144,6 @@ pub struct Simulation {
     /// cache, not serialized): the next step starts there, and its certificate test
     /// needs only them.
     end_distances: Option<(f64, State, [f64; 5])>,
-    pending_warnings: Vec<String>,
     /// Outputs at `time`, computed on first request (hosts read them one by one).
     outputs_cache: Cell<Option<Outputs>>,
 }
@@ -217,12 +210,9 @@ impl Simulation {
             peak_moment: 0.0,
             peak_until: start_time,
             scan: StepMaxima::EMPTY,
-            warned: 0,
-            subsonic_from: f64::INFINITY,
-            quiet_range: (f64::INFINITY, f64::NEG_INFINITY),
+            validity: Validity::new(notes),
             quiet_certificate: Cell::new(None),
             end_distances: None,
-            pending_warnings: notes,
             outputs_cache: Cell::new(None),
         };
         // Peaks at the start instant.
@@ -467,18 +457,7 @@ fn normalize_quaternion(y: &mut State) {
 fn outputs_from(model: &Model, t: f64, y: &State, loads: &Loads, peak_force: f64, peak_moment: f64) -> Outputs {
     let q = [y[6], y[7], y[8], y[9]];
     let (roll, pitch, yaw) = dynamics::euler_from_quaternion(q);
-    let (mut overpressure, mut wind) = (0.0, Vector3::zeros());
-    if let Some(blast) = &model.blast {
-        let rel = Vector3::new(y[0], y[1], y[2]) - blast.charge;
-        let d = rel.norm();
-        if d > 0.0 {
-            overpressure = blast.overpressure(d, t);
-            let ta = blast.arrival.at(d);
-            if t >= ta {
-                wind = blast.wind_speed(d, ta, t) * (rel / d);
-            }
-        }
-    }
+    let (overpressure, wind) = free_field(model, t, Vector3::new(y[0], y[1], y[2]));
     let v3 = |v: Vector3<f64>| [v.x, v.y, v.z];
     Outputs {
         x: y[0],
@@ -507,6 +486,24 @@ fn outputs_from(model: &Model, t: f64, y: &State, loads: &Loads, peak_force: f64
         overpressure,
         wind: v3(wind),
     }
+}
+
+/// The free field at the point x at time t: the overpressure (the waveform cut at the
+/// front) and the blast wind velocity (zero before the front; none without a blast).
+pub fn free_field(model: &Model, t: f64, x: Vector3<f64>) -> (f64, Vector3<f64>) {
+    let (mut overpressure, mut wind) = (0.0, Vector3::zeros());
+    if let Some(blast) = &model.blast {
+        let rel = x - blast.charge;
+        let d = rel.norm();
+        if d > 0.0 {
+            overpressure = blast.overpressure(d, t);
+            let ta = blast.arrival.at(d);
+            if t >= ta {
+                wind = blast.wind_speed(d, ta, t) * (rel / d);
+            }
+        }
+    }
+    (overpressure, wind)
 }
 
 /// The outputs before initialization (from the start values, no validation; NaN-safe).

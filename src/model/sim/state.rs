@@ -8,6 +8,7 @@ use crate::model::error::ModelError;
 use crate::model::integrator::{Method, Stepper};
 use crate::model::params::{decode_parameters, encode_parameters, SolverKind};
 use crate::model::sphere::Phase;
+use crate::model::validity::Validity;
 use crate::model::vehicle::SPHERE_NAMES;
 use std::cell::Cell;
 
@@ -32,9 +33,9 @@ impl Simulation {
         w.f64(self.peak_force);
         w.f64(self.peak_moment);
         w.f64(self.peak_until);
-        w.u32(u32::from(self.warned));
-        w.u32(self.pending_warnings.len() as u32);
-        for s in &self.pending_warnings {
+        w.u32(u32::from(self.validity.warned));
+        w.u32(self.validity.pending.len() as u32);
+        for s in &self.validity.pending {
             w.bytes(s.as_bytes());
         }
         let check = fnv1a(&w.0);
@@ -138,12 +139,9 @@ impl Simulation {
             peak_moment,
             peak_until,
             scan: StepMaxima::EMPTY,
-            warned,
-            subsonic_from: f64::INFINITY,
-            quiet_range: (f64::INFINITY, f64::NEG_INFINITY),
+            validity: Validity::restored(warned, pending_warnings),
             quiet_certificate: Cell::new(None),
             end_distances: None,
-            pending_warnings,
             outputs_cache: Cell::new(None),
         };
         // A block whose checksum holds but whose contents do not fit together (a state on
