@@ -15,6 +15,8 @@ pub enum ModelError {
     BadStep(String),
     /// A serialized state that cannot be read.
     BadState(String),
+    /// An input the model cannot use (the loads alone: a zero attitude quaternion).
+    BadInput(String),
 }
 
 impl std::fmt::Display for ModelError {
@@ -28,6 +30,7 @@ impl std::fmt::Display for ModelError {
             ModelError::NonFinite { time } => write!(f, "the state stopped being finite at t = {time} s"),
             ModelError::BadStep(s) => write!(f, "{s}"),
             ModelError::BadState(s) => write!(f, "invalid serialized state: {s}"),
+            ModelError::BadInput(s) => write!(f, "{s}"),
         }
     }
 }

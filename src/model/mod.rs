@@ -13,6 +13,7 @@ pub mod events;
 pub mod exp;
 pub mod integrator;
 pub mod kingery_bulmash;
+pub mod loads;
 pub(crate) mod maximum;
 pub mod params;
 pub mod quadrature;

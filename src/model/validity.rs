@@ -53,6 +53,11 @@ impl Validity {
         std::mem::take(&mut self.pending)
     }
 
+    /// A warning of the run's own (it keeps track of giving it once).
+    pub fn note(&mut self, text: String) {
+        self.pending.push(text);
+    }
+
     fn warn(&mut self, flag: u16, text: impl FnOnce() -> String) {
         if self.warned & flag == 0 {
             self.warned |= flag;

@@ -68,9 +68,14 @@ fn variable_rows(c: Causality, with_start: bool, with_range: bool) -> Vec<Vec<St
         .collect()
 }
 
+/// The real parameters the model checks that are variables of this FMU.
+fn checked_names() -> Vec<&'static str> {
+    Parameters::checked_names().into_iter().filter(|n| VARIABLES.iter().any(|v| v.name == *n)).collect()
+}
+
 /// The rows of the invalid-parameter table: (parameter, refused values).
 pub fn refused_parameter_rows() -> Vec<(String, String)> {
-    let mut rows: Vec<(String, String)> = Parameters::checked_names()
+    let mut rows: Vec<(String, String)> = checked_names()
         .into_iter()
         .map(|name| {
             let allowed = Parameters::range_text(name).unwrap_or("");
@@ -481,7 +486,7 @@ fn markdown_rows(c: Causality) -> Vec<Vec<String>> {
 /// refusal message gives).
 pub fn refused_table() -> String {
     let mut groups: Vec<(String, Vec<String>)> = Vec::new();
-    for name in Parameters::checked_names() {
+    for name in checked_names() {
         let allowed = Parameters::range_text(name).unwrap_or("").to_string();
         let name = format!("`{name}`");
         match groups.iter_mut().find(|(a, _)| *a == allowed) {

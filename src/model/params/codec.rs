@@ -5,8 +5,9 @@ use super::{BlastModel, BurstType, Parameters, SolverKind, WaveGeometry, WindMod
 use crate::model::codec::{Reader, Writer};
 use crate::model::error::ModelError;
 
-/// 2: the Kingery-Bulmash blast model, burst_type and friedlander_decay.
-const PARAMS_VERSION: u8 = 2;
+/// 2: the Kingery-Bulmash blast model, burst_type and friedlander_decay; 3:
+/// quadrature_tolerance (of the loads alone).
+const PARAMS_VERSION: u8 = 3;
 
 /// Little-endian encoding of a parameter set (for FMU states taken before initialization).
 pub fn encode_parameters(p: &Parameters, out: &mut Vec<u8>) {

@@ -106,6 +106,9 @@ pub struct Parameters {
     pub solver_tolerance: f64,
     pub solver_max_step: f64,
     pub solver_step: f64,
+    /// Relative tolerance of the step means of QuadBlastLoads (the loads alone); the
+    /// flight ignores it, as the loads alone ignore the solver settings.
+    pub quadrature_tolerance: f64,
 }
 
 /// Default initial position: d0 = 5 m on the ray theta_B = 90 deg, phi_B = 150 deg (SPEC 8.3).
@@ -140,6 +143,9 @@ pub const HOVER_THRUST: f64 = 4.905;
 /// crossings needed 5e-13. Asserted by tests/model_physics.rs,
 /// paper_grid_meets_the_accuracy_target.
 pub const DEFAULT_SOLVER_TOLERANCE: f64 = 1e-11;
+/// Default relative tolerance of the loads' step means (of the integral of each load's
+/// magnitude over the step): a tenth of the 1e-9 that SPEC 12 asks of the means.
+pub const DEFAULT_QUADRATURE_TOLERANCE: f64 = 1e-10;
 
 impl Default for Parameters {
     fn default() -> Self {
@@ -190,6 +196,7 @@ impl Default for Parameters {
             solver_tolerance: DEFAULT_SOLVER_TOLERANCE,
             solver_max_step: 1e-3,
             solver_step: 1e-5,
+            quadrature_tolerance: DEFAULT_QUADRATURE_TOLERANCE,
         }
     }
 }
@@ -323,6 +330,7 @@ real_parameters! {
     solver_tolerance: Closed(1e-14, 1e-3, "[1e-14, 1e-3]"),
     solver_max_step: AtLeast(1e-8, ">= 1e-8 s (finite)"),
     solver_step: Closed(1e-8, 1e-2, "[1e-8, 1e-2] s"),
+    quadrature_tolerance: Closed(1e-14, 1e-3, "[1e-14, 1e-3]"),
 }
 
 impl Parameters {
@@ -431,7 +439,7 @@ mod tests {
     #[test]
     fn checked_names_are_unique() {
         let names = Parameters::checked_names();
-        assert_eq!(names.len(), 40);
+        assert_eq!(names.len(), 41);
         let mut sorted = names.clone();
         sorted.sort();
         sorted.dedup();
