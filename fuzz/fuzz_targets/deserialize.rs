@@ -11,7 +11,7 @@
 use libfuzzer_sys::fuzz_target;
 use quadblast::fmu::instance::{decode_state, InstantiateArgs, Instance, StateRef};
 use quadblast::model::Simulation;
-use quadblast::variables::guid_str;
+use quadblast::variables::{guid_str, QUADBLAST};
 
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
@@ -21,7 +21,7 @@ fuzz_target!(|data: &[u8]| {
     let Some((&mode, rest)) = data.split_first() else { return };
     let guid = guid_str();
     if mode % 2 == 0 {
-        let Ok(state) = decode_state(rest, guid) else { return };
+        let Ok(state) = decode_state(rest, &QUADBLAST) else { return };
         let args = InstantiateArgs {
             instance_name: Some("fuzz"),
             fmu_type: fmi_sys_cosim(),

@@ -8,7 +8,7 @@ use quadblast::model::{decode_parameters, ModelError, Simulation};
 
 fuzz_target!(|data: &[u8]| {
     // The block's version byte is fixed, so every input reaches the values.
-    let mut bytes = vec![1u8];
+    let mut bytes = vec![3u8];
     bytes.extend_from_slice(data);
     let Ok((p, _)) = decode_parameters(&bytes) else { return };
     if let Err(e) = p.validate() {

@@ -1,10 +1,12 @@
 //! FMU states: the copy of an instance that fmi2GetFMUstate takes, and its serialized
 //! form (fmi2SerializeFMUstate, fmi2DeSerializeFMUstate).
 
+use super::run::Run;
 use super::state_machine::State;
 use crate::model::codec::{Reader, Writer};
-use crate::model::{calculated, decode_parameters, encode_parameters, initial_outputs, Calculated, Outputs, Parameters, Simulation};
-use crate::variables::INPUT_START;
+use crate::model::loads::LoadsOutputs;
+use crate::model::{calculated, decode_parameters, encode_parameters, initial_outputs, Calculated, Outputs, Parameters};
+use crate::variables::{Access, ModelTable};
 
 /// The settings of fmi2SetupExperiment.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,34 +25,44 @@ impl Default for Experiment {
 /// Everything an FMU state holds besides the state-machine state.
 #[derive(Debug, Clone)]
 pub(super) struct Data {
+    /// The model of the instance (chosen by the GUID at fmi2Instantiate).
+    pub(super) model: &'static ModelTable,
     pub(super) params: Parameters,
-    pub(super) inputs: [f64; 4],
+    /// The model's inputs, in the index order of its table.
+    pub(super) inputs: Vec<f64>,
     /// Inputs set since the last step and not yet handed to the simulation.
     pub(super) inputs_pending: bool,
     pub(super) experiment: Experiment,
-    pub(super) sim: Option<Simulation>,
+    pub(super) sim: Option<Run>,
 }
 
 impl Data {
-    pub(super) fn start() -> Data {
+    pub(super) fn start(model: &'static ModelTable) -> Data {
         Data {
+            model,
             params: Parameters::default(),
-            inputs: INPUT_START,
+            inputs: model.input_start(),
             inputs_pending: false,
             experiment: Experiment::default(),
             sim: None,
         }
     }
 
+    /// The flight's outputs (QuadBlast): from the start values before initialization.
     pub(super) fn outputs(&self) -> Outputs {
-        match &self.sim {
+        match self.sim.as_ref().and_then(Run::flight) {
             Some(sim) => sim.outputs(),
             None => initial_outputs(&self.params, self.experiment.start_time),
         }
     }
 
+    /// The outputs of the loads alone (QuadBlastLoads): zero before the first step.
+    pub(super) fn loads_outputs(&self) -> LoadsOutputs {
+        self.sim.as_ref().and_then(Run::loads_outputs).unwrap_or_default()
+    }
+
     pub(super) fn calculated(&self) -> Calculated {
-        match &self.sim {
+        match self.sim.as_ref().and_then(Run::flight) {
             Some(sim) => sim.calculated(),
             None => calculated(&self.params),
         }
@@ -80,6 +92,10 @@ impl FmuState {
     /// What the instance held besides its state-machine state.
     pub(super) fn data(&self) -> &Data {
         &self.data
+    }
+    /// The model of the instance it was taken from.
+    pub fn model(&self) -> &'static ModelTable {
+        self.data.model
     }
     pub fn is_live(&self) -> bool {
         self.magic == FMU_STATE_MAGIC
@@ -122,17 +138,18 @@ pub const SERIALIZED_VERSION: u32 = 1;
 /// | 4 | format version (1) |
 /// | 4 + n | GUID length n, GUID (UTF-8) |
 /// | 1 | instance state (0 instantiated, 1 initializationMode, 2 stepComplete, 5 terminated, 6 error) |
-/// | 32 | the four thrust inputs (f64) |
+/// | 8 n | the model's n inputs (f64; QuadBlast: the four thrusts) |
 /// | 1 | inputs pending (0/1) |
 /// | 1 + 8 | tolerance defined (0/1), tolerance |
 /// | 8 | start time |
 /// | 1 + 8 | stop time defined (0/1), stop time |
 /// | 4 + m | parameter block length m, `encode_parameters` |
 /// | 1 | simulation present (0/1) |
-/// | 8 + k | if present: length k, `Simulation::serialize(GUID)` |
+/// | 8 + k | if present: length k, the run's serialized form (`Simulation::serialize(GUID)` or `LoadsRun::serialize(GUID)`) |
 ///
 /// Nothing may follow.
-pub fn encode_state(s: &FmuState, guid: &str) -> Vec<u8> {
+pub fn encode_state(s: &FmuState) -> Vec<u8> {
+    let guid = s.data.model.guid_str();
     let mut w = Writer(Vec::with_capacity(512));
     w.0.extend_from_slice(SERIALIZED_MAGIC);
     w.u32(SERIALIZED_VERSION);
@@ -161,15 +178,16 @@ pub fn encode_state(s: &FmuState, guid: &str) -> Vec<u8> {
     w.0
 }
 
-/// Reads [`encode_state`]'s output; refuses anything else with a reason.
-pub fn decode_state(bytes: &[u8], guid: &str) -> Result<FmuState, String> {
+/// Reads [`encode_state`]'s output for `model`; refuses anything else with a reason.
+pub fn decode_state(bytes: &[u8], model: &'static ModelTable) -> Result<FmuState, String> {
+    let (guid, name) = (model.guid_str(), model.name);
     let mut r = Reader::new(bytes);
     let magic = r
         .named("the magic")
         .take(8)
-        .map_err(|_| format!("{} bytes are too few to be a QuadBlast FMU state", bytes.len()))?;
+        .map_err(|_| format!("{} bytes are too few to be a {name} FMU state", bytes.len()))?;
     if magic != SERIALIZED_MAGIC {
-        return Err("it does not start with the magic of a QuadBlast FMU state".into());
+        return Err(format!("it does not start with the magic of a {name} FMU state"));
     }
     let version = r.named("the format version").u32()?;
     if version != SERIALIZED_VERSION {
@@ -196,9 +214,11 @@ pub fn decode_state(bytes: &[u8], guid: &str) -> Result<FmuState, String> {
         ) => s,
         _ => return Err(format!("instance state code {code} is not one this FMU saves")),
     };
-    let mut inputs = [0.0; 4];
-    for (i, x) in inputs.iter_mut().enumerate() {
-        *x = r.named(&format!("input thrust_{}", i + 1)).finite()?;
+    let mut inputs = vec![0.0; model.input_count()];
+    for v in model.variables {
+        if let Access::Input { index, .. } = v.access {
+            inputs[index] = r.named(&format!("input {}", v.name)).finite()?;
+        }
     }
     let inputs_pending = r.named("the inputs-pending flag").flag()?;
     let tolerance_defined = r.named("the tolerance-defined flag").flag()?;
@@ -222,7 +242,7 @@ pub fn decode_state(bytes: &[u8], guid: &str) -> Result<FmuState, String> {
         let k = r.named("the simulation length").u64()?;
         let k = usize::try_from(k).map_err(|_| format!("the simulation length {k} is too large"))?;
         let block = r.named("the simulation").take(k)?;
-        Some(Simulation::deserialize(block, guid).map_err(|e| format!("simulation: {e}"))?)
+        Some(Run::deserialize(model, block).map_err(|e| format!("simulation: {e}"))?)
     } else {
         None
     };
@@ -242,6 +262,7 @@ pub fn decode_state(bytes: &[u8], guid: &str) -> Result<FmuState, String> {
         magic: FMU_STATE_MAGIC,
         state,
         data: Data {
+            model,
             params,
             inputs,
             inputs_pending,
@@ -262,7 +283,7 @@ mod tests {
 
     #[test]
     fn garbage_is_refused() {
-        let guid = variables::guid_str();
+        let guid = &variables::QUADBLAST;
         assert!(decode_state(b"", guid).is_err());
         assert!(decode_state(b"not a state at all", guid).unwrap_err().contains("magic"));
         let mut wrong_version = SERIALIZED_MAGIC.to_vec();

@@ -1,9 +1,11 @@
 //! The FMI 2.0 Co-Simulation adapter (SPEC 8.4).
 //!
-//! - [`instance`]: safe Rust. One instance: argument checks, value-reference dispatch
-//!   through [`crate::variables`], logging, the FMU-state functions.
+//! - [`instance`]: safe Rust. One instance of either model the binary serves (chosen
+//!   by the GUID at fmi2Instantiate): argument checks, value-reference dispatch
+//!   through its table in [`crate::variables`], logging, the FMU-state functions.
 //! - [`state_machine`]: the FMI states and in which of them each function may be called.
 //! - [`fmu_state`]: FMU states and their serialized form.
+//! - [`run`]: what an initialized instance runs, the flight or the loads alone.
 //! - [`log`]: the log categories, the sink and the message escaping.
 //! - [`ffi`]: the only unsafe module. The 34 exported `extern "C"` functions; each
 //!   translates its C arguments, calls [`instance`] inside `catch_unwind`, and
@@ -16,4 +18,5 @@ pub mod fmi2;
 pub mod fmu_state;
 pub mod instance;
 pub mod log;
+pub mod run;
 pub mod state_machine;

@@ -205,7 +205,7 @@ impl Fuzzer {
     pub(super) fn expected_real(sh: &Shadow, vr: u32) -> Option<f64> {
         let v = variables::by_value_reference(vr).unwrap();
         match v.access {
-            Access::Input(k) => Some(sh.inputs[k]),
+            Access::Input { index, .. } => Some(sh.inputs[index]),
             Access::Real { .. } => Some(*sh.reals.get(&vr).unwrap_or(&match v.start() {
                 Some(Start::Real(x)) => x,
                 _ => unreachable!(),
@@ -446,7 +446,7 @@ impl Fuzzer {
         for (k, &r) in vr.iter().enumerate() {
             let v = variables::by_value_reference(r).unwrap();
             match (kind, v.access) {
-                (0, Access::Input(j)) => sh.inputs[j] = reals[k],
+                (0, Access::Input { index, .. }) => sh.inputs[index] = reals[k],
                 (0, Access::Real { .. }) => {
                     let x = reals[k];
                     if !SAFE_REALS.iter().any(|(name, values)| *name == v.name && values.contains(&x)) {

@@ -1,14 +1,15 @@
-//! The model description (`modelDescription.xml`, FMI 2.0 section 2.2) generated from
-//! the variable table, with its content GUID (SPEC 8.1). The committed file is this
-//! text (`cargo xtask bless` writes it; a test fails when they differ).
+//! The model descriptions (`modelDescription.xml`, FMI 2.0 section 2.2) of QuadBlast and
+//! QuadBlastLoads, each generated from its variable table, with its content GUID (SPEC
+//! 8.1). The committed files are these texts (`cargo xtask bless` writes them; a test
+//! fails when they differ).
 
 use fmu_build::{
     format_f64, BaseUnit, Causality, CoSimulation, DefaultExperiment, DisplayUnit, EnumerationItem, Initial,
     LogCategory, ModelDescription, ScalarVariable, SimpleType, Unit, Variability, VariableType,
 };
-use quadblast::variables::{self as table, Start, Var, CITATION, LOG_CATEGORIES, MODEL_NAME, VARIABLES};
+use quadblast::variables::{self as table, ModelKind, ModelTable, Start, Var, CITATION, LOG_CATEGORIES, QUADBLAST};
 
-/// Where the committed model description lives, relative to the workspace root.
+/// Where QuadBlast's committed model description lives, relative to the workspace root.
 pub const COMMITTED_PATH: &str = "modelDescription/modelDescription.xml";
 
 /// The model description's causality of a table variable.
@@ -126,15 +127,30 @@ fn used_units(variables: &[Var]) -> Vec<Unit> {
     all_units().into_iter().filter(|u| variables.iter().any(|v| v.unit == Some(u.name.as_str()))).collect()
 }
 
-/// The model description of QuadBlast, with the content GUID.
-pub fn model_description() -> ModelDescription {
-    let version = env!("CARGO_PKG_VERSION");
-    ModelDescription {
-        model_name: MODEL_NAME.to_string(),
-        guid: String::new(),
-        description: format!(
+/// The description attribute of a model.
+fn description(model: &ModelTable) -> String {
+    match model.kind {
+        ModelKind::Flight => format!(
             "Quadrotor UAV hit by an explosive blast: diffractive loads on a five-sphere vehicle and its rigid-body motion, after {CITATION}"
         ),
+        ModelKind::Loads => format!(
+            "The blast and drag loads on a five-sphere quadrotor alone, for a host with its own rigid body: the pose in, the loads averaged over each communication step out (exact step impulses), after {CITATION}"
+        ),
+    }
+}
+
+/// The model description of QuadBlast, with the content GUID.
+pub fn model_description() -> ModelDescription {
+    model_description_of(&QUADBLAST)
+}
+
+/// The model description of `model`, with the content GUID.
+pub fn model_description_of(model: &ModelTable) -> ModelDescription {
+    let version = env!("CARGO_PKG_VERSION");
+    ModelDescription {
+        model_name: model.name.to_string(),
+        guid: String::new(),
+        description: description(model),
         author: String::new(),
         version: version.to_string(),
         copyright: String::new(),
@@ -142,7 +158,7 @@ pub fn model_description() -> ModelDescription {
         generation_tool: format!("QuadBlast {version} (fmu-build)"),
         variable_naming_convention: "flat".to_string(),
         co_simulation: CoSimulation {
-            model_identifier: MODEL_NAME.to_string(),
+            model_identifier: model.name.to_string(),
             needs_execution_tool: false,
             can_handle_variable_communication_step_size: true,
             can_interpolate_inputs: false,
@@ -154,8 +170,9 @@ pub fn model_description() -> ModelDescription {
             can_serialize_fmu_state: true,
             provides_directional_derivative: false,
         },
-        unit_definitions: used_units(VARIABLES),
-        type_definitions: table::enum_types()
+        unit_definitions: used_units(model.variables),
+        type_definitions: model
+            .enum_types()
             .iter()
             .map(|t| SimpleType::Enumeration {
                 name: t.name.to_string(),
@@ -180,14 +197,19 @@ pub fn model_description() -> ModelDescription {
             tolerance: None,
             step_size: Some(table::DEFAULT_STEP_SIZE),
         }),
-        variables: VARIABLES.iter().map(scalar_variable).collect(),
+        variables: model.variables.iter().map(scalar_variable).collect(),
     }
     .with_content_guid()
 }
 
-/// The generated `modelDescription.xml` (what must be committed).
+/// The generated `modelDescription.xml` of QuadBlast (what must be committed).
 pub fn model_description_xml() -> String {
     model_description().to_xml()
+}
+
+/// The generated `modelDescription.xml` of `model`.
+pub fn model_description_xml_of(model: &ModelTable) -> String {
+    model_description_of(model).to_xml()
 }
 
 /// The first line where `a` and `b` differ, 1-based, with both versions of it cut to
@@ -265,8 +287,12 @@ mod tests {
 
     #[test]
     fn guid_of_the_generated_text_is_found_by_the_fmu() {
-        let xml = model_description_xml();
-        let guid = fmu_build::parse_guid(&xml).unwrap();
-        assert_eq!(table::guid_attribute(&xml), Some(guid.as_str()));
+        for model in table::MODELS {
+            let xml = model_description_xml_of(model);
+            let guid = fmu_build::parse_guid(&xml).unwrap();
+            assert_eq!(table::guid_attribute(&xml), Some(guid.as_str()));
+        }
+        // Two models, two GUIDs.
+        assert_ne!(model_description_of(&table::QUADBLAST).guid, model_description_of(&table::LOADS).guid);
     }
 }

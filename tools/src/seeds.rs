@@ -27,7 +27,7 @@ pub fn seeds(target: &str) -> crate::Result<Vec<Vec<u8>>> {
             let snap = |inst: &mut Instance, seeds: &mut Vec<Vec<u8>>| {
                 if let (_, Some(s)) = inst.get_fmu_state(Some(StateSlot::Null)) {
                     let mut b = vec![0u8];
-                    b.extend(encode_state(&s, guid));
+                    b.extend(encode_state(&s));
                     seeds.push(b);
                 }
             };

@@ -2,8 +2,9 @@
 //! [`crate::variables`], every reference and value checked before any is applied.
 
 use super::{Func, Instance, State, Status};
+use crate::model::loads::LoadsOutputs;
 use crate::model::{Calculated, Outputs};
-use crate::variables::{self, Access, Kind, Var};
+use crate::variables::{Access, Kind, Var};
 
 /// The FMI space a Get/Set function addresses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,7 +69,7 @@ impl Instance {
     }
 
     fn lookup(&self, func: Func, vr: u32, space: Space) -> Result<&'static Var, Status> {
-        match variables::by_value_reference(vr) {
+        match self.data.model.by_value_reference(vr) {
             Some(v) if space.admits(v.kind()) => Ok(v),
             Some(v) => Err(self.fail(
                 func,
@@ -84,7 +85,7 @@ impl Instance {
                 func,
                 &format!(
                     "unknown value reference {vr}{}",
-                    if space == Space::String { " (QuadBlast has no String variables)" } else { "" }
+                    if space == Space::String { format!(" ({} has no String variables)", self.data.model.name) } else { String::new() }
                 ),
             )),
         }
@@ -150,6 +151,7 @@ impl Instance {
         };
         let Some(values) = values else { return Status::Error };
         let mut outputs: Option<Outputs> = None;
+        let mut loads: Option<LoadsOutputs> = None;
         let mut calc: Option<Calculated> = None;
         for (&r, value) in vr.iter().zip(values.iter_mut()) {
             let v = match self.lookup(func, r, Space::Real) {
@@ -157,9 +159,10 @@ impl Instance {
                 Err(s) => return s,
             };
             *value = match v.access {
-                Access::Input(i) => self.data.inputs[i],
+                Access::Input { index, .. } => self.data.inputs[index],
                 Access::Real { get, .. } => get(&self.data.params),
                 Access::Output(get) => get(outputs.get_or_insert_with(|| self.data.outputs())),
+                Access::LoadsOutput(get) => get(loads.get_or_insert_with(|| self.data.loads_outputs())),
                 Access::Calculated(get) => get(calc.get_or_insert_with(|| self.data.calculated())),
                 Access::Boolean { .. } | Access::Enumeration { .. } => return Status::Error,
             };
@@ -207,7 +210,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2GetString: QuadBlast has no String variables, so any nvr > 0 is an error.
+    /// fmi2GetString: the models have no String variables, so any nvr > 0 is an error.
     pub fn get_string(&mut self, nvr: usize, vr: Option<&[u32]>, values_present: bool) -> Status {
         self.no_strings(Func::GetString, nvr, vr, values_present)
     }
@@ -243,16 +246,16 @@ impl Instance {
         };
         let Some(values) = values else { return Status::Error };
         let checked = self.validate_set(func, Space::Real, vr, values, |v, r, x: f64| {
-            (matches!(v.access, Access::Input(_)) && !x.is_finite())
+            (matches!(v.access, Access::Input { .. }) && !x.is_finite())
                 .then(|| format!("input {} (value reference {r}) = {x}: an input must be a finite number", v.name))
         });
         if let Err(s) = checked {
             return s;
         }
         for (&r, &x) in vr.iter().zip(values) {
-            match variables::by_value_reference(r).map(|v| v.access) {
-                Some(Access::Input(i)) => {
-                    self.data.inputs[i] = x;
+            match self.data.model.by_value_reference(r).map(|v| v.access) {
+                Some(Access::Input { index, .. }) => {
+                    self.data.inputs[index] = x;
                     self.data.inputs_pending = true;
                 }
                 Some(Access::Real { set, .. }) => set(&mut self.data.params, x),
@@ -280,7 +283,7 @@ impl Instance {
             return s;
         }
         for (&r, &x) in vr.iter().zip(values) {
-            match variables::by_value_reference(r).map(|v| v.access) {
+            match self.data.model.by_value_reference(r).map(|v| v.access) {
                 Some(Access::Enumeration { set, .. }) => {
                     if !set(&mut self.data.params, x) {
                         return Status::Error;
@@ -305,7 +308,7 @@ impl Instance {
             return s;
         }
         for (&r, &x) in vr.iter().zip(values) {
-            match variables::by_value_reference(r).map(|v| v.access) {
+            match self.data.model.by_value_reference(r).map(|v| v.access) {
                 Some(Access::Boolean { set, .. }) => set(&mut self.data.params, x != 0),
                 _ => return Status::Error,
             }

@@ -2,7 +2,6 @@
 //! functions of an instance (the bytes are [`super::super::fmu_state`]'s).
 
 use super::{decode_state, encode_state, FmuState, Func, Instance, StateRef, StateSlot, Status};
-use crate::variables;
 
 impl Instance {
 
@@ -21,7 +20,11 @@ impl Instance {
         match slot {
             None => (self.fail(func, "FMUstate is NULL"), None),
             Some(StateSlot::Foreign) => (
-                self.fail(func, "*FMUstate is neither NULL nor an FMU state of QuadBlast"),
+                self.fail(func, &format!("*FMUstate is neither NULL nor an FMU state of {}", self.data.model.name)),
+                None,
+            ),
+            Some(StateSlot::Ours(existing)) if !std::ptr::eq(existing.model(), self.data.model) => (
+                self.fail(func, &format!("*FMUstate is an FMU state of {}, not of {}: it cannot be overwritten here", existing.model().name, self.data.model.name)),
                 None,
             ),
             Some(StateSlot::Ours(existing)) => {
@@ -38,9 +41,12 @@ impl Instance {
 
     fn need_state<'a>(&self, func: Func, state: StateRef<'a>) -> Result<&'a FmuState, Status> {
         match state {
+            StateRef::Ours(s) if !std::ptr::eq(s.model(), self.data.model) => {
+                Err(self.fail(func, &format!("FMUstate is an FMU state of {}, not of {}", s.model().name, self.data.model.name)))
+            }
             StateRef::Ours(s) => Ok(s),
             StateRef::Null => Err(self.fail(func, "FMUstate is NULL")),
-            StateRef::Foreign => Err(self.fail(func, "FMUstate is not an FMU state of QuadBlast")),
+            StateRef::Foreign => Err(self.fail(func, &format!("FMUstate is not an FMU state of {}", self.data.model.name))),
         }
     }
 
@@ -70,7 +76,7 @@ impl Instance {
         match slot {
             None => self.fail(func, "FMUstate is NULL"),
             Some(StateRef::Null) => Status::Ok,
-            Some(StateRef::Foreign) => self.fail(func, "*FMUstate is not an FMU state of QuadBlast"),
+            Some(StateRef::Foreign) => self.fail(func, &format!("*FMUstate is not an FMU state of {}", self.data.model.name)),
             Some(StateRef::Ours(_)) => Status::Ok,
         }
     }
@@ -88,7 +94,7 @@ impl Instance {
         let Some(size) = size else {
             return self.fail(func, "size is NULL");
         };
-        *size = encode_state(s, variables::guid_str()).len();
+        *size = encode_state(s).len();
         Status::Ok
     }
 
@@ -106,7 +112,7 @@ impl Instance {
         let Some(buffer) = buffer else {
             return self.fail(func, "serializedState is NULL");
         };
-        let bytes = encode_state(s, variables::guid_str());
+        let bytes = encode_state(s);
         if buffer.len() < bytes.len() {
             return self.fail(
                 func,
@@ -135,7 +141,7 @@ impl Instance {
         if !slot_present {
             return (self.fail(func, "FMUstate is NULL"), None);
         }
-        match decode_state(bytes, variables::guid_str()) {
+        match decode_state(bytes, self.data.model) {
             Ok(s) => {
                 self.event(&format!("fmi2DeSerializeFMUstate: {} bytes (state {})", bytes.len(), s.state().name()));
                 (Status::Ok, Some(Box::new(s)))

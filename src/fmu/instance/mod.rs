@@ -37,9 +37,11 @@ pub use super::state_machine::{Func, State, Status};
 use super::fmi2 as sys;
 use super::fmu_state::Data;
 use super::log::N_CATEGORIES;
+use super::run::Run;
+use crate::model::loads::{LoadsRun, Pose};
 use crate::model::sim::{exceeds_step_budget, finest_step, time_tolerance, MAX_STEPS_PER_ADVANCE};
 use crate::model::Simulation;
-use crate::variables::{self, LOG_CATEGORIES};
+use crate::variables::{self, ModelKind, ModelTable, LOG_CATEGORIES, MODELS};
 
 /// The arguments of fmi2Instantiate, converted from C (`None` = NULL).
 pub struct InstantiateArgs<'a> {
@@ -110,36 +112,45 @@ impl Instance {
             };
             return instantiate_error(
                 s,
-                &format!("fmuType {what} is not supported: QuadBlast is a Co-Simulation FMU (fmuType fmi2CoSimulation)"),
+                &format!("fmuType {what} is not supported: {} is a Co-Simulation FMU (fmuType fmi2CoSimulation)", Self::model_named(args.guid)),
             );
         }
-        let expected = variables::guid_str();
-        match args.guid {
-            None => return instantiate_error(s, &format!("fmuGUID is NULL (expected {expected})")),
-            Some(g) if g != expected => {
-                return instantiate_error(
-                    s,
-                    &format!("fmuGUID \"{g}\" does not match this binary's GUID {expected}: the modelDescription.xml and the binary come from different builds"),
-                )
-            }
-            Some(_) => {}
-        }
+        let known = || MODELS.iter().map(|m| format!("{} {}", m.name, m.guid_str())).collect::<Vec<_>>().join(", ");
+        let model = match args.guid {
+            None => return instantiate_error(s, &format!("fmuGUID is NULL (this binary serves {})", known())),
+            Some(g) => match variables::model_for_guid(g) {
+                Some(m) => m,
+                None => {
+                    return instantiate_error(
+                        s,
+                        &format!("fmuGUID \"{g}\" does not match this binary's GUIDs ({}): the modelDescription.xml and the binary come from different builds", known()),
+                    )
+                }
+            },
+        };
         let instance = Instance {
             name: name.to_string(),
             resource_location: args.resource_location.map(str::to_string),
             sink,
             enabled: [args.logging_on; N_CATEGORIES],
             state: State::Instantiated,
-            data: Data::start(),
+            data: Data::start(model),
         };
         instance.event(&format!(
-            "fmi2Instantiate: instance \"{}\" of QuadBlast {} (GUID {expected}), fmuResourceLocation {}, visible {}",
+            "fmi2Instantiate: instance \"{}\" of {} {} (GUID {}), fmuResourceLocation {}, visible {}",
             instance.name,
+            model.name,
             env!("CARGO_PKG_VERSION"),
+            model.guid_str(),
             instance.resource_location.as_deref().map_or("NULL".to_string(), |r| format!("\"{r}\"")),
             args.visible
         ));
         Some(instance)
+    }
+
+    /// The name of the model a GUID names (for messages before it is checked).
+    fn model_named(guid: Option<&str>) -> &'static str {
+        guid.and_then(variables::model_for_guid).map_or(variables::MODEL_NAME, |m| m.name)
     }
 
     pub fn name(&self) -> &str {
@@ -150,8 +161,18 @@ impl Instance {
         self.state
     }
 
-    /// The simulation, once fmi2ExitInitializationMode has succeeded.
+    /// The model of the instance.
+    pub fn model(&self) -> &'static ModelTable {
+        self.data.model
+    }
+
+    /// The flight (QuadBlast), once fmi2ExitInitializationMode has succeeded.
     pub fn simulation(&self) -> Option<&Simulation> {
+        self.data.sim.as_ref().and_then(Run::flight)
+    }
+
+    /// The run of either model, once fmi2ExitInitializationMode has succeeded.
+    pub fn run(&self) -> Option<&Run> {
         self.data.sim.as_ref()
     }
 
@@ -318,7 +339,18 @@ impl Instance {
             return s;
         }
         let e = self.data.experiment;
-        match Simulation::new(&self.data.params, e.start_time, self.data.inputs, e.tolerance, e.stop_time) {
+        let started = match self.data.model.kind {
+            ModelKind::Flight => {
+                let thrust = [self.data.inputs[0], self.data.inputs[1], self.data.inputs[2], self.data.inputs[3]];
+                Simulation::new(&self.data.params, e.start_time, thrust, e.tolerance, e.stop_time).map(Run::Flight)
+            }
+            ModelKind::Loads => {
+                // (The pose may still change before the first step: it is checked there.)
+                let pose = self.pose().ok();
+                LoadsRun::new(&self.data.params, e.start_time, pose.as_ref()).map(Run::Loads)
+            }
+        };
+        match started {
             Ok(sim) => {
                 self.data.sim = Some(sim);
                 self.data.inputs_pending = false;
@@ -332,6 +364,13 @@ impl Instance {
                 self.fail(func, &err.to_string())
             }
         }
+    }
+
+    /// The pose of the loads alone's inputs.
+    fn pose(&self) -> Result<Pose, crate::model::ModelError> {
+        let mut u = [0.0; 13];
+        u.copy_from_slice(&self.data.inputs[..13]);
+        Pose::from_inputs(&u)
     }
 
     /// fmi2Terminate.
@@ -349,7 +388,7 @@ impl Instance {
         if let Err(s) = self.enter(Func::Reset) {
             return s;
         }
-        self.data = Data::start();
+        self.data = Data::start(self.data.model);
         self.state = State::Instantiated;
         self.event("fmi2Reset: back to state instantiated with the start values");
         Status::Ok
@@ -369,8 +408,8 @@ impl Instance {
             return s;
         }
         let t = current_communication_point;
-        let (time, stop, finest) = match &self.data.sim {
-            Some(sim) => (sim.time(), self.data.experiment.stop_time, finest_step(sim.parameters())),
+        let (time, stop) = match &self.data.sim {
+            Some(sim) => (sim.time(), self.data.experiment.stop_time),
             None => return self.fail(func, "no simulation (internal inconsistency)"),
         };
         if !(h.is_finite() && h > 0.0) {
@@ -406,6 +445,16 @@ impl Instance {
                 h_model = stop - time;
             }
         }
+        match self.data.model.kind {
+            ModelKind::Flight => self.flight_step(func, h, h_model),
+            ModelKind::Loads => self.loads_step(func, h_model),
+        }
+    }
+
+    /// fmi2DoStep of the flight, its arguments checked: the step to the time + `h_model`
+    /// (`h`: the host's step size, for messages).
+    fn flight_step(&mut self, func: Func, h: f64, h_model: f64) -> Status {
+        let finest = finest_step(&self.data.params);
         // A step the internal step budget cannot reach is refused here, before the
         // simulation sees it, so that the instance stays usable (a bad argument, not a
         // failure of the model).
@@ -417,13 +466,13 @@ impl Instance {
                 ),
             );
         }
-        let inputs = self.data.inputs;
+        let thrust = [self.data.inputs[0], self.data.inputs[1], self.data.inputs[2], self.data.inputs[3]];
         let pending = self.data.inputs_pending;
-        let Some(sim) = self.data.sim.as_mut() else {
+        let Some(Run::Flight(sim)) = self.data.sim.as_mut() else {
             return Status::Error;
         };
         if pending {
-            if let Err(e) = sim.set_thrust(inputs) {
+            if let Err(e) = sim.set_thrust(thrust) {
                 return self.fail(func, &format!("the thrust inputs were refused: {e}"));
             }
             self.data.inputs_pending = false;
@@ -432,13 +481,37 @@ impl Instance {
             // Already at the stop time: within the tolerance of t + h.
             return Status::Ok;
         }
-        match sim.advance(h_model) {
+        let result = sim.advance(h_model);
+        self.after_step(func, result)
+    }
+
+    /// fmi2DoStep of the loads alone, its arguments checked: the pose of the inputs (a
+    /// refused pose changes nothing), then the step of `h_model`.
+    fn loads_step(&mut self, func: Func, h_model: f64) -> Status {
+        let pose = match self.pose() {
+            Ok(p) => p,
+            Err(e) => return self.fail(func, &format!("the inputs were refused: {e}")),
+        };
+        self.data.inputs_pending = false;
+        if h_model <= 0.0 {
+            return Status::Ok;
+        }
+        let Some(Run::Loads(run)) = self.data.sim.as_mut() else {
+            return Status::Error;
+        };
+        let result = run.advance(&pose, h_model);
+        self.after_step(func, result)
+    }
+
+    /// The warnings of a step and, when it failed, state error and the message.
+    fn after_step(&mut self, func: Func, result: Result<(), crate::model::ModelError>) -> Status {
+        match result {
             Ok(()) => {
                 self.log_model_warnings(func);
                 Status::Ok
             }
             Err(e) => {
-                let last = sim.last_successful_time();
+                let last = self.data.sim.as_ref().map_or(f64::NAN, Run::last_successful_time);
                 self.state = State::Error;
                 self.log_model_warnings(func);
                 self.fail(func, &format!("{e}; the last successful time is {last} s"))
@@ -450,7 +523,7 @@ impl Instance {
     pub fn cancel_step(&mut self) -> Status {
         self.fail(
             Func::CancelStep,
-            "fmi2CancelStep is not supported by QuadBlast: fmi2DoStep is synchronous, so no step is ever in progress",
+            &format!("fmi2CancelStep is not supported by {}: fmi2DoStep is synchronous, so no step is ever in progress", self.data.model.name),
         )
     }
 
@@ -466,7 +539,7 @@ impl Instance {
             Func::GetRealOutputDerivatives => "maxOutputDerivativeOrder is 0",
             _ => "not part of this FMU",
         };
-        self.fail(func, &format!("{} is not supported by QuadBlast ({why})", func.name()))
+        self.fail(func, &format!("{} is not supported by {} ({why})", func.name(), self.data.model.name))
     }
 
     // --- status ---------------------------------------------------------------------

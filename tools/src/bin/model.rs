@@ -9,11 +9,13 @@ use std::process::ExitCode;
 const USAGE: &str = "\
 usage: quadblast-model <command> [arguments]
 
-  bless ROOT                 write the generated modelDescription/modelDescription.xml and
-                             docs/variables.md under the workspace ROOT
-  check-generated ROOT       fail unless both committed files are what the code generates
-  fmu-files DIR              the FMU's files besides the binaries: modelDescription.xml,
-                             documentation/index.html, extra/reference/*
+  bless ROOT                 write the generated model descriptions (modelDescription/*.xml),
+                             docs/variables.md and the generated part of docs/loads.md
+                             under the workspace ROOT
+  check-generated ROOT       fail unless the committed files are what the code generates
+  fmu-files DIR [MODEL]      the FMU's files besides the binaries: modelDescription.xml,
+                             documentation/index.html (QuadBlast: also extra/reference/*);
+                             MODEL QuadBlast (default) or QuadBlastLoads
   reference OUT.json         the default experiment run by the model crate (fmpy's grids)
   harness-spec OUT.json      the platform harness's outputs, grid and expected terminal state
   kb-points OUT.json         the Kingery-Bulmash fits on the grid the Python suite checks
@@ -41,6 +43,20 @@ pub fn sweep_file(arg: &str) -> Result<spec::Sweep, String> {
     }
 }
 
+/// The generated files that are committed: (path under the workspace root, text).
+/// docs/loads.md is prose around a generated part, which is spliced into the
+/// committed text.
+fn generated(root: &Path) -> Result<Vec<(&'static str, String)>, String> {
+    let mut files = Vec::new();
+    for model in quadblast::variables::MODELS {
+        files.push((model.committed_path, model_description::model_description_xml_of(model)));
+    }
+    files.push((docs::VARIABLES_MD_PATH, docs::variables_markdown()));
+    let loads_md = read(&root.join(docs::LOADS_MD_PATH))?;
+    files.push((docs::LOADS_MD_PATH, docs::loads_markdown(&loads_md)?));
+    Ok(files)
+}
+
 /// Writes `text` to `path` unless it already holds it; says which.
 fn bless_file(path: &Path, text: &str) -> Result<(), String> {
     if std::fs::read_to_string(path).ok().as_deref() == Some(text) {
@@ -57,32 +73,44 @@ fn run(args: &[String]) -> Result<(), String> {
     match arg(0)? {
         "bless" => {
             let root = PathBuf::from(arg(1)?);
-            bless_file(&root.join(model_description::COMMITTED_PATH), &model_description::model_description_xml())?;
-            bless_file(&root.join(docs::VARIABLES_MD_PATH), &docs::variables_markdown())?;
-            println!("rebuild the FMU (`cargo xtask fmu`): the binary embeds the committed model description's GUID");
+            for (path, text) in generated(&root)? {
+                bless_file(&root.join(path), &text)?;
+            }
+            println!("rebuild the FMUs (`cargo xtask fmu`): the binary embeds the committed model descriptions' GUIDs");
         }
         "check-generated" => {
             let root = PathBuf::from(arg(1)?);
-            for (path, generated) in [
-                (model_description::COMMITTED_PATH, model_description::model_description_xml()),
-                (docs::VARIABLES_MD_PATH, docs::variables_markdown()),
-            ] {
+            let files = generated(&root)?;
+            for (path, text) in &files {
                 let committed = read(&root.join(path)).map_err(|e| format!("{e}\n  run `cargo xtask bless` to generate it"))?;
-                model_description::compare_committed(path, &committed, &generated)?;
+                model_description::compare_committed(path, &committed, text)?;
             }
-            if quadblast::variables::MODEL_DESCRIPTION_XML != model_description::model_description_xml() {
-                return Err("the model description compiled into the FMU is not the committed one: rebuild".into());
+            for model in quadblast::variables::MODELS {
+                if model.model_description_xml != model_description::model_description_xml_of(model) {
+                    return Err(format!("the model description of {} compiled into the FMU is not the committed one: rebuild", model.name));
+                }
             }
-            println!("{} and {} are what the code generates", model_description::COMMITTED_PATH, docs::VARIABLES_MD_PATH);
+            let names: Vec<&str> = files.iter().map(|f| f.0).collect();
+            println!("{} are what the code generates", names.join(", "));
         }
         "fmu-files" => {
             let dir = PathBuf::from(arg(1)?);
-            write(&dir.join("modelDescription.xml"), quadblast::variables::MODEL_DESCRIPTION_XML)?;
-            write(&dir.join("documentation/index.html"), docs::documentation_html())?;
-            for (path, bytes) in crosscheck::fmu_extras()? {
-                write(&dir.join(path), bytes)?;
+            let name = args.get(2).map_or(quadblast::variables::MODEL_NAME, String::as_str);
+            let model = quadblast::variables::MODELS
+                .iter()
+                .find(|m| m.name == name)
+                .ok_or_else(|| format!("no model {name} (QuadBlast, QuadBlastLoads)"))?;
+            write(&dir.join("modelDescription.xml"), model.model_description_xml)?;
+            match model.kind {
+                quadblast::variables::ModelKind::Flight => {
+                    write(&dir.join("documentation/index.html"), docs::documentation_html())?;
+                    for (path, bytes) in crosscheck::fmu_extras()? {
+                        write(&dir.join(path), bytes)?;
+                    }
+                }
+                quadblast::variables::ModelKind::Loads => write(&dir.join("documentation/index.html"), docs::loads_documentation_html())?,
             }
-            println!("wrote the FMU's files into {}", dir.display());
+            println!("wrote the files of {name}.fmu into {}", dir.display());
         }
         "reference" => {
             let out = PathBuf::from(arg(1)?);

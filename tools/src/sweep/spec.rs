@@ -626,7 +626,7 @@ impl Case {
             let var = variables::by_name(name).ok_or_else(|| format!("no variable {name}"))?;
             match (var.access, s) {
                 (Access::Real { set, .. }, Setting::Real(x)) => set(&mut p, x),
-                (Access::Input(i), Setting::Real(x)) => thrust[i] = x,
+                (Access::Input { index, .. }, Setting::Real(x)) => thrust[index] = x,
                 (Access::Boolean { set, .. }, Setting::Boolean(b)) => set(&mut p, b),
                 (Access::Enumeration { set, ty, .. }, Setting::Integer(k)) => {
                     if !set(&mut p, k) {

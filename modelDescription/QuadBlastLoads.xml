@@ -1,0 +1,474 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadBlastLoads" guid="{495e8b87-58ff-75cf-f9e0-9dbb4694958b}" description="The blast and drag loads on a five-sphere quadrotor alone, for a host with its own rigid body: the pose in, the loads averaged over each communication step out (exact step impulses), after Kakavitsas, Willis, Maity, Wolek, &quot;Fast Estimation of the Diffractive Loads on a Quadrotor UAV Following an Explosive Blast&quot;, Aerospace 2026, 13(7), 646" version="0.1.0" license="MIT" generationTool="QuadBlast 0.1.0 (fmu-build)" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadBlastLoads" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6" offset="0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="kPa" factor="0.001" offset="0"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="BlastModel" description="Law for the peak overpressure and the positive-phase duration of the blast wave">
+      <Enumeration>
+        <Item name="Sadovskiy" value="1" description="Sadovskiy&apos;s empirical law from charge mass and distance (paper eqs. 2-3)"/>
+        <Item name="Constant" value="2" description="Peak overpressure and duration given directly (constant_peak_overpressure, constant_duration)"/>
+        <Item name="KingeryBulmash" value="3" description="The Kingery-Bulmash fits of peak overpressure, arrival time, duration, impulse and front speed (burst_type), with the waveform&apos;s decay fitted to the impulse; positive phase only"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="BurstType" description="Burst geometry of the Kingery-Bulmash fits">
+      <Enumeration>
+        <Item name="FreeAir" value="1" description="Spherical charge detonated in free air, far from any surface"/>
+        <Item name="Surface" value="2" description="Hemispherical charge detonated on the ground (the ground&apos;s reflection included)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="WaveGeometry" description="Shape of the blast wave front over each sphere">
+      <Enumeration>
+        <Item name="Planar" value="1" description="Planar convected wave at the overpressure, duration and front speed of the sphere&apos;s centre (closed form)"/>
+        <Item name="Spherical" value="2" description="Each surface point at its own distance from the charge (quadrature split at the front)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="WindModel" description="Blast wind behind the front (Dewey&apos;s fits, paper eqs. 4, 7, 8)">
+      <Enumeration>
+        <Item name="None" value="1" description="No blast wind"/>
+        <Item name="Dewey" value="2" description="Dewey&apos;s wind without the exp(-T) decay factor (paper eq. 4)"/>
+        <Item name="DeweyDecayed" value="3" description="Dewey&apos;s wind with the exp(-T) decay factor (paper eqs. 7-8)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: instantiation, initialization, termination, reset, FMU state get/set/serialize"/>
+    <Category name="logStatusWarning" description="Warnings, e.g. a scenario outside the validity ranges of the fitted blast laws (reported once per instance)"/>
+    <Category name="logStatusDiscard" description="Requests answered with fmi2Discard (status queries QuadBlast does not provide); always logged"/>
+    <Category name="logStatusError" description="Errors: illegal call sequences, invalid arguments, refused parameters, failed steps; always logged"/>
+    <Category name="logStatusFatal" description="Internal errors (a caught panic): the instance cannot be used any more; always logged"/>
+    <Category name="logAll" description="All categories above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.09" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="x" valueReference="5" description="Position of the centre of mass G at the start of the step, inertial North-East-Down frame, x (north); extrapolated over the step with the velocity" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="y" valueReference="6" description="Position of G at the start of the step, inertial y (east)" causality="input" variability="continuous">
+      <Real unit="m" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="z" valueReference="7" description="Position of G at the start of the step, inertial z (down: negative is above the origin); the start values put the vehicle 5 m from the charge, above and to the side of it" causality="input" variability="continuous">
+      <Real unit="m" start="-4.330127018922193"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="vx" valueReference="8" description="Velocity of G in the inertial frame, x (north); held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="vy" valueReference="9" description="Velocity of G in the inertial frame, y (east); held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="vz" valueReference="10" description="Velocity of G in the inertial frame, z (down); held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="qw" valueReference="11" description="Scalar part of the quaternion (Hamilton) of the body-to-inertial rotation at the start of the step; the FMU normalises qw, qx, qy, qz (a norm below 1e-6 is refused)" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="qx" valueReference="12" description="x component of the attitude quaternion (Hamilton, body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="qy" valueReference="13" description="y component of the attitude quaternion (Hamilton, body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="qz" valueReference="14" description="z component of the attitude quaternion (Hamilton, body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="p" valueReference="15" description="Angular velocity about body x (roll rate); the attitude turns at the constant body rate over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="q" valueReference="16" description="Angular velocity about body y (pitch rate)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="r" valueReference="17" description="Angular velocity about body z (yaw rate)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="mean_blast_force_x" valueReference="137" description="Diffractive blast force summed over all five spheres, inertial x, averaged over the last communication step (its integral divided by the step size): held over the step it gives the step&apos;s exact impulse" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="mean_blast_force_y" valueReference="138" description="Diffractive blast force summed over all five spheres, inertial y, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="mean_blast_force_z" valueReference="139" description="Diffractive blast force summed over all five spheres, inertial z, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="mean_blast_moment_x" valueReference="140" description="Moment of the diffractive blast forces about G, body x, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="mean_blast_moment_y" valueReference="141" description="Moment of the diffractive blast forces about G, body y, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="mean_blast_moment_z" valueReference="142" description="Moment of the diffractive blast forces about G, body z, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="mean_drag_force_x" valueReference="143" description="Drag force of the air flow relative to the spheres (blast wind included), summed over all spheres, inertial x, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="mean_drag_force_y" valueReference="144" description="Drag force of the air flow relative to the spheres, inertial y, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="mean_drag_force_z" valueReference="145" description="Drag force of the air flow relative to the spheres, inertial z, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="mean_drag_moment_x" valueReference="146" description="Moment of the drag forces about G, body x, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="mean_drag_moment_y" valueReference="147" description="Moment of the drag forces about G, body y, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="mean_drag_moment_z" valueReference="148" description="Moment of the drag forces about G, body z, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="mean_force_body_x" valueReference="149" description="Blast and drag force together in body axes, x, averaged over the last communication step (what a body-axes 6-DOF block takes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="mean_force_body_y" valueReference="150" description="Blast and drag force together in body axes, y, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="mean_force_body_z" valueReference="151" description="Blast and drag force together in body axes, z, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="mean_moment_body_x" valueReference="152" description="Blast and drag moment together about G, body x, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="mean_moment_body_y" valueReference="153" description="Blast and drag moment together about G, body y, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="mean_moment_body_z" valueReference="154" description="Blast and drag moment together about G, body z, averaged over the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="blast_force_x" valueReference="116" description="Diffractive blast force summed over all five spheres, inertial x, at the end of the last step (on the extrapolated pose; for plots: a host integrates the means)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="blast_force_y" valueReference="117" description="Diffractive blast force summed over all five spheres, inertial y, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="blast_force_z" valueReference="118" description="Diffractive blast force summed over all five spheres, inertial z, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="blast_moment_x" valueReference="119" description="Moment of the diffractive blast forces about G, body x, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="blast_moment_y" valueReference="120" description="Moment of the diffractive blast forces about G, body y, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="blast_moment_z" valueReference="121" description="Moment of the diffractive blast forces about G, body z, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="drag_force_x" valueReference="122" description="Drag force of the air flow relative to the spheres, summed over all spheres, inertial x, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="drag_force_y" valueReference="123" description="Drag force of the air flow relative to the spheres, inertial y, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="drag_force_z" valueReference="124" description="Drag force of the air flow relative to the spheres, inertial z, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="drag_moment_x" valueReference="125" description="Moment of the drag forces about G, body x, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="drag_moment_y" valueReference="126" description="Moment of the drag forces about G, body y, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="drag_moment_z" valueReference="127" description="Moment of the drag forces about G, body z, at the end of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="blast_impulse_x" valueReference="128" description="Time integral of the total diffractive blast force since the start time (the sum of the steps&apos; integrals), inertial x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="blast_impulse_y" valueReference="129" description="Time integral of the total diffractive blast force since the start time, inertial y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="blast_impulse_z" valueReference="130" description="Time integral of the total diffractive blast force since the start time, inertial z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="peak_blast_force" valueReference="131" description="Running maximum since the start time of the magnitude of the total diffractive blast force (over every step&apos;s extrapolated pose)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="peak_blast_moment" valueReference="132" description="Running maximum since the start time of the magnitude of the blast moment about G" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="overpressure" valueReference="133" description="Free-field overpressure at G at the end of the last step; 0 before the front arrives, negative in the suction phase" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="kPa"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="wind_x" valueReference="134" description="Free-field blast wind velocity at G at the end of the last step (along the ray away from the charge), inertial x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="wind_y" valueReference="135" description="Free-field blast wind velocity at G at the end of the last step, inertial y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="wind_z" valueReference="136" description="Free-field blast wind velocity at G at the end of the last step, inertial z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="blast_enabled" valueReference="3000" description="Whether the blast acts at all; false removes the blast loads and the blast wind (the drag in still air remains)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="charge_mass" valueReference="1000" description="Charge mass W in kg of TNT equivalent" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10" max="10000000"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="blast_x" valueReference="1001" description="Charge position, inertial x (north)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="blast_y" valueReference="1002" description="Charge position, inertial y (east)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="blast_z" valueReference="1003" description="Charge position, inertial z (down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="detonation_time" valueReference="1004" description="Simulation time t_det of the detonation; any time is allowed (the blast may hit a vehicle that has flown for minutes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="blast_model" valueReference="4000" description="Law for the peak overpressure Ps and positive-phase duration tau: Sadovskiy (from W and distance), Constant, or KingeryBulmash (the fits of UFC 3-340-02 and ConWep)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="BlastModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="burst_type" valueReference="4004" description="Burst geometry of the KingeryBulmash blast model: FreeAir (a charge in the air) or Surface (a charge on the ground); no effect on the other models" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="BurstType" start="1"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="friedlander_decay" valueReference="1039" description="Decay b of the waveform (1 - s) e^(-b s), s = (t - t_a) / tau, for the Sadovskiy and Constant models (1: the paper&apos;s Friedlander); the KingeryBulmash model fits its own b to the impulse" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="overpressure_scale" valueReference="1005" description="Factor k_P on the peak overpressure (Sadovskiy; with KingeryBulmash on Ps and the impulse); e.g. 2 for a reflection from the ground" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="duration_coefficient" valueReference="1006" description="Factor k_tau on the positive-phase duration: Sadovskiy&apos;s tau = k_tau W^(1/6) sqrt(d) ms (W in kg, d in m); with KingeryBulmash on the fitted duration" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="constant_peak_overpressure" valueReference="1007" description="Peak overpressure Ps of the Constant blast model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="kPa" start="125000" min="0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="constant_duration" valueReference="1008" description="Positive-phase duration tau of the Constant blast model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" start="0.006"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="front_speed_coefficient" valueReference="1009" description="a_c in the front speed c(x) = a_c x^b_c + c_inf (x in m, the distance from the charge); 0 gives the constant speed c_inf" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="1943" min="0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="front_speed_exponent" valueReference="1010" description="Exponent b_c in the front speed c(x) = a_c x^b_c + c_inf; must be negative" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="-1.397"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="sound_speed" valueReference="1011" description="c_inf: the front speed far from the charge and the sound speed of the scaled time in the wind law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="343"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="wave_geometry" valueReference="4001" description="Shape of the wave front over each sphere: Planar (closed form, default) or Spherical" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="WaveGeometry" start="1"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="wind_model" valueReference="4002" description="Blast wind behind the front: None, Dewey (eq. 4) or DeweyDecayed (eqs. 7-8)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="WindModel" start="3"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="body_radius" valueReference="1012" description="Radius R_b of the body sphere, centred at G" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="motor_radius" valueReference="1013" description="Radius R_m of each of the four motor spheres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="arm_length" valueReference="1014" description="Arm length L from the body sphere&apos;s surface to a motor centre (motor centres lie R_b + L from G)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.15" min="0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="air_density" valueReference="1020" description="Air density rho of the drag force; 0 removes all drag" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.225" min="0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="body_drag_coefficient" valueReference="1021" description="Drag coefficient C_D of the body sphere" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.47" min="0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="motor_drag_coefficient" valueReference="1022" description="Drag coefficient C_D of each motor sphere" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.47" min="0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="quadrature_tolerance" valueReference="1040" description="Relative accuracy of the step means: the estimated error of each load&apos;s integral over a step is at most this times the integral of the load&apos;s magnitude (the default 1e-10 keeps the means within 1e-9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-10" min="1e-14" max="0.001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

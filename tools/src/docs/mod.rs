@@ -1,0 +1,117 @@
+//! Documentation generated from the variable tables and the model:
+//!
+//! - QuadBlast: the FMU's `documentation/index.html` (`html.rs`: a standalone page with
+//!   an SVG figure of the default experiment, `figure.rs`, computed by the model when
+//!   the FMU is built) and `docs/variables.md` (`markdown.rs`: every variable, the
+//!   enumerations and the refused parameter values);
+//! - QuadBlastLoads (`loads.rs`): its `documentation/index.html` and the variable
+//!   tables of `docs/loads.md`, between the markers of its generated part.
+//!
+//! `cargo xtask bless` writes `docs/variables.md` and the generated part of
+//! `docs/loads.md`; a test fails when the committed files differ.
+
+mod figure;
+mod html;
+mod loads;
+mod markdown;
+
+pub use html::documentation_html;
+pub use loads::{loads_documentation_html, loads_markdown, LOADS_MD_PATH};
+pub use markdown::{refused_table, variables_markdown};
+
+use crate::model_description::start_text;
+use quadblast::model::Parameters;
+use quadblast::variables::{Causality, Kind, ModelKind, ModelTable, Var, QUADBLAST};
+
+/// Where the generated variable reference lives, relative to the workspace root.
+pub const VARIABLES_MD_PATH: &str = "docs/variables.md";
+
+/// HTML text and attributes take the same escapes as XML attributes.
+fn html_escape(text: &str) -> String {
+    fmu_build::escape_attr(text)
+}
+
+fn unit_text(v: &Var) -> String {
+    match (v.unit, v.display_unit) {
+        (Some(u), Some(d)) => format!("{u} (display {d})"),
+        (Some(u), None) => u.to_string(),
+        _ => String::new(),
+    }
+}
+
+fn of_causality(model: &'static ModelTable, c: Causality) -> impl Iterator<Item = &'static Var> {
+    model.variables.iter().filter(move |v| v.causality == c)
+}
+
+fn html_table(out: &mut String, header: &[&str], rows: Vec<Vec<String>>) {
+    out.push_str("<table>\n<thead><tr>");
+    for h in header {
+        out.push_str(&format!("<th>{}</th>", html_escape(h)));
+    }
+    out.push_str("</tr></thead>\n<tbody>\n");
+    for row in rows {
+        out.push_str("<tr>");
+        for (i, cell) in row.iter().enumerate() {
+            if i == 0 {
+                out.push_str(&format!("<td><code>{}</code></td>", html_escape(cell)));
+            } else {
+                out.push_str(&format!("<td>{}</td>", html_escape(cell)));
+            }
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</tbody>\n</table>\n");
+}
+
+fn variable_rows(model: &'static ModelTable, c: Causality, with_start: bool, with_range: bool) -> Vec<Vec<String>> {
+    of_causality(model, c)
+        .map(|v| {
+            let mut row = vec![v.name.to_string(), v.vr.to_string(), v.type_text().to_string(), unit_text(v)];
+            if with_start {
+                row.push(start_text(v));
+            }
+            if with_range {
+                row.push(v.range_text());
+            }
+            row.push(v.description.to_string());
+            row
+        })
+        .collect()
+}
+
+/// The real parameters the model checks that are variables of `model`.
+fn checked_names(model: &ModelTable) -> Vec<&'static str> {
+    Parameters::checked_names().into_iter().filter(|n| model.by_name(n).is_some()).collect()
+}
+
+/// The rows of QuadBlast's invalid-parameter table: (parameter, refused values).
+pub fn refused_parameter_rows() -> Vec<(String, String)> {
+    refused_parameter_rows_of(&QUADBLAST)
+}
+
+/// The rows of `model`'s invalid-parameter table: (parameter, refused values).
+fn refused_parameter_rows_of(model: &ModelTable) -> Vec<(String, String)> {
+    let mut rows: Vec<(String, String)> = checked_names(model)
+        .into_iter()
+        .map(|name| {
+            let allowed = Parameters::range_text(name).unwrap_or("");
+            (name.to_string(), format!("anything outside {allowed}, NaN, +-Inf"))
+        })
+        .collect();
+    for v in model.variables.iter().filter(|v| v.kind() == Kind::Enumeration) {
+        if let Some(ty) = v.enum_type() {
+            rows.push((
+                v.name.to_string(),
+                format!("any integer other than {} (refused already by fmi2SetInteger)", ty.items_text()),
+            ));
+        }
+    }
+    if model.kind == ModelKind::Flight {
+        rows.push((
+            "initial position, blast position, radii".to_string(),
+            "any sphere whose surface reaches the charge (centre distance d <= R): the charge is a point outside the vehicle".to_string(),
+        ));
+    }
+    rows
+}
+
