@@ -1,8 +1,9 @@
 //! `cargo xtask fmu` and `cargo xtask bless`.
 //!
-//! The FMU is packaged here with `fmu-build` (which knows the archive, nothing about
-//! the model) from the platform binaries ([`crate::binaries`]) and the files the tools
-//! write from the model (model description, documentation, reference result).
+//! The FMUs, QuadBlast.fmu and QuadBlastLoads.fmu, are packaged here with `fmu-build`
+//! (which knows the archive, nothing about the model) from the same platform binaries
+//! ([`crate::binaries`]: one library serves both models) and the files the tools write
+//! from each model's table (model description, documentation, reference result).
 
 use crate::binaries;
 use crate::tools;
@@ -55,24 +56,54 @@ fn files_under(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, Failure> {
     Ok(out)
 }
 
-/// `cargo xtask fmu [--host-only]`: checks that the committed model description is the
-/// generated one, builds the binaries and writes `target/fmu/QuadBlast.fmu`.
+/// The models packaged, by model identifier: one binary serves both.
+pub const MODELS: [&str; 2] = ["QuadBlast", "QuadBlastLoads"];
+
+/// The FMUs `cargo xtask fmu` writes.
+#[derive(Debug, Clone)]
+pub struct Fmus {
+    /// `target/fmu/QuadBlast.fmu`: the flight.
+    pub quadblast: PathBuf,
+    /// `target/fmu/QuadBlastLoads.fmu`: the loads alone.
+    pub loads: PathBuf,
+}
+
+/// `cargo xtask fmu [--host-only]`, QuadBlast's archive.
 pub fn build_fmu(project: &Project, host_only: bool) -> Result<PathBuf, Failure> {
+    build_fmus(project, host_only).map(|f| f.quadblast)
+}
+
+/// `cargo xtask fmu [--host-only]`: checks that the committed model descriptions are the
+/// generated ones, builds the binaries and writes `target/fmu/QuadBlast.fmu` and
+/// `target/fmu/QuadBlastLoads.fmu`, the same binaries in both under each model's
+/// identifier.
+pub fn build_fmus(project: &Project, host_only: bool) -> Result<Fmus, Failure> {
     let root = project.root.display().to_string();
     tools::run_model(project, &["check-generated", root.as_str()])?;
-    let staging = project.target.join("fmu").join("files");
+    let built = binaries::build_binaries(project, host_only)?;
+    let mut paths = Vec::new();
+    for model in MODELS {
+        paths.push(package(project, model, &built)?);
+    }
+    Ok(Fmus { quadblast: paths[0].clone(), loads: paths[1].clone() })
+}
+
+/// Writes `target/fmu/<model>.fmu` from the built binaries and the files the tools write.
+fn package(project: &Project, model: &str, built: &[binaries::Built]) -> Result<PathBuf, Failure> {
+    let staging = project.target.join("fmu").join("files").join(model);
     let _ = std::fs::remove_dir_all(&staging);
     let staging_arg = staging.display().to_string();
-    tools::run_model(project, &["fmu-files", staging_arg.as_str()])?;
+    tools::run_model(project, &["fmu-files", staging_arg.as_str(), model])?;
     let mut files = files_under(&staging)?;
     let xml_at = files.iter().position(|(p, _)| p == "modelDescription.xml").ok_or("no modelDescription.xml written")?;
     let xml = String::from_utf8(files.remove(xml_at).1).map_err(|_| Failure::new("the model description is not UTF-8"))?;
     let guid = fmu_build::parse_guid(&xml).ok_or_else(|| Failure::new("the model description has no guid attribute"))?;
     let identifier = attribute(&xml, "modelIdentifier").ok_or("the model description has no modelIdentifier")?.to_string();
-
-    let built = binaries::build_binaries(project, host_only)?;
+    if identifier != model {
+        return Err(Failure::new(format!("the model description written for {model} names the model identifier {identifier}")));
+    }
     let mut archive = FmuArchive::new(xml.clone());
-    for b in &built {
+    for b in built {
         let names = fmi2_strings(&b.bytes);
         let missing: Vec<&str> =
             fmu_build::FMI2_CS_FUNCTIONS.iter().copied().filter(|name| !names.contains(name.as_bytes())).collect();
@@ -83,11 +114,11 @@ pub fn build_fmu(project: &Project, host_only: bool) -> Result<PathBuf, Failure>
                 missing.join(", ")
             )));
         }
-        // fmi2Instantiate compares the host's GUID with the one compiled in: every
+        // fmi2Instantiate compares the host's GUID with those compiled in: every
         // binary must carry the model description's.
         if !contains_bytes(&b.bytes, guid.as_bytes()) {
             return Err(Failure::new(format!(
-                "the {} binary does not contain the GUID {guid} of the model description: it was built from other sources",
+                "the {} binary does not contain the GUID {guid} of {model}'s model description: it was built from other sources",
                 b.platform
             )));
         }

@@ -35,9 +35,10 @@ commands:
   test    everything, from a fresh machine: set-up (Debian packages as root, libclang,
           Rust targets), cargo tests, the FMU and its checks in every host, robustness,
           platform binaries, the user commands
-  fmu     build target/fmu/QuadBlast.fmu (linux64 for glibc 2.17 and win64 where the tools
-          are; says what it skipped and why); --host-only: this machine's binary only
-  bless   regenerate modelDescription/modelDescription.xml and docs/variables.md
+  fmu     build target/fmu/QuadBlast.fmu and QuadBlastLoads.fmu (one binary serves both:
+          linux64 for glibc 2.17 and win64 where the tools are; says what it skipped
+          and why); --host-only: this machine's binary only
+  bless   regenerate modelDescription/*.xml, docs/variables.md and the tables of docs/loads.md
   venv    create target/venv and install tests/python/requirements.txt (pinned)
   bench   cargo bench --bench model, then doStep cost (Rust importer) and the fmpy share,
           merged into target/bench/model.json
@@ -60,7 +61,7 @@ fn main() -> ExitCode {
     let result = match command.as_str() {
         "demo" => test::demo(&project),
         "test" => test::test(&project),
-        "fmu" => fmu::build_fmu(&project, binaries::host_only(rest)).map(|_| ()),
+        "fmu" => fmu::build_fmus(&project, binaries::host_only(rest)).map(|_| ()),
         "bless" => fmu::bless(&project),
         "venv" => venv::ensure_venv(&project).map(|_| ()),
         "bench" => bench::bench(&project),
