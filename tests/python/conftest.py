@@ -1,7 +1,8 @@
 """Shared fixtures and helpers of the QuadBlast FMU suite.
 
-The FMU under test is $QUADBLAST_FMU (default: target/fmu/QuadBlast.fmu, what
-`cargo xtask fmu` writes). $QUADBLAST_REFERENCE (default:
+The FMUs under test are $QUADBLAST_FMU (default: target/fmu/QuadBlast.fmu, what
+`cargo xtask fmu` writes) and $QUADBLAST_LOADS_FMU (default:
+target/fmu/QuadBlastLoads.fmu, written beside it). $QUADBLAST_REFERENCE (default:
 target/fmu/reference.json, written by `cargo xtask test`) holds the model crate
 run directly, without FMI.
 
@@ -58,6 +59,16 @@ def fmu_path() -> pathlib.Path:
     return pathlib.Path(os.environ.get("QUADBLAST_FMU", ROOT / "target" / "fmu" / "QuadBlast.fmu"))
 
 
+def loads_fmu_path() -> pathlib.Path:
+    return pathlib.Path(os.environ.get("QUADBLAST_LOADS_FMU", ROOT / "target" / "fmu" / "QuadBlastLoads.fmu"))
+
+
+#: QuadBlastLoads' inputs (the pose at the start of each step), in table order.
+POSE = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"]
+#: QuadBlastLoads' step means, in table order.
+MEANS = [f"mean_{n}_{a}" for n in ("blast_force", "blast_moment", "drag_force", "drag_moment", "force_body", "moment_body") for a in "xyz"]
+
+
 CI = os.environ.get("QUADBLAST_CI") == "1"
 
 
@@ -94,6 +105,42 @@ def fmu():
 @pytest.fixture(scope="session")
 def md(fmu):
     return fmpy.read_model_description(fmu)
+
+
+@pytest.fixture(scope="session")
+def loads_fmu():
+    path = loads_fmu_path()
+    if not path.is_file():
+        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu` (or set QUADBLAST_LOADS_FMU)")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def loads_md(loads_fmu):
+    return fmpy.read_model_description(loads_fmu)
+
+
+@pytest.fixture(scope="session")
+def loads_unzipdir(loads_fmu):
+    d = tempfile.mkdtemp(prefix="quadblast-loads-fmu-")
+    fmpy.extract(loads_fmu, unzipdir=d)
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def loads_vr(loads_md):
+    """name -> value reference of QuadBlastLoads"""
+    return {v.name: v.valueReference for v in loads_md.modelVariables}
+
+
+@pytest.fixture(scope="session", params=["QuadBlast", "QuadBlastLoads"])
+def any_fmu(request):
+    """Each packaged FMU in turn, for the checks both must pass."""
+    path = fmu_path() if request.param == "QuadBlast" else loads_fmu_path()
+    if not path.is_file():
+        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu`")
+    return str(path)
 
 
 @pytest.fixture(scope="session")

@@ -1,4 +1,5 @@
-"""The FMU passes the checkers hosts and users run on it (issue 3, first test bullet)."""
+"""The FMUs pass the checkers hosts and users run on them: QuadBlast and QuadBlastLoads
+alike (`any_fmu`), and QuadBlast's identity and interface (SPEC 8)."""
 
 import pathlib
 import subprocess
@@ -6,30 +7,31 @@ import sys
 import zipfile
 
 import pytest
+from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
 BIN = pathlib.Path(sys.executable).parent
 
 
-def test_fmpy_validate_fmu_reports_no_problem(fmu):
-    assert validate_fmu(fmu) == []
+def test_fmpy_validate_fmu_reports_no_problem(any_fmu):
+    assert validate_fmu(any_fmu) == []
 
 
-def test_fmpy_cli_validate_passes(fmu):
+def test_fmpy_cli_validate_passes(any_fmu):
     out = subprocess.run(
-        [str(BIN / "fmpy"), "validate", fmu], capture_output=True, text=True, timeout=300
+        [str(BIN / "fmpy"), "validate", any_fmu], capture_output=True, text=True, timeout=300
     )
     assert out.returncode == 0, out.stdout + out.stderr
     assert "No problems found" in out.stdout
 
 
-def test_fmutool_check_reports_no_problem(fmu):
+def test_fmutool_check_reports_no_problem(any_fmu):
     """fmu-manipulation-toolbox: XSD validation and the semantic rules of FMI 2.0.5 §2.2."""
     tool = BIN / "fmutool"
     if not tool.exists():
         pytest.skip("fmu-manipulation-toolbox is not installed")
     out = subprocess.run(
-        [str(tool), "-input", fmu, "-check"], capture_output=True, text=True, timeout=300
+        [str(tool), "-input", any_fmu, "-check"], capture_output=True, text=True, timeout=300
     )
     text = out.stdout + out.stderr
     assert out.returncode == 0, text
@@ -38,11 +40,13 @@ def test_fmutool_check_reports_no_problem(fmu):
     assert "error(s) found" not in text, text
 
 
-def test_archive_layout(fmu, md):
-    with zipfile.ZipFile(fmu) as z:
+def test_archive_layout(any_fmu):
+    md = read_model_description(any_fmu)
+    identifier = md.coSimulation.modelIdentifier
+    with zipfile.ZipFile(any_fmu) as z:
         names = z.namelist()
         assert names[0] == "modelDescription.xml"
-        assert "binaries/linux64/QuadBlast.so" in names
+        assert f"binaries/linux64/{identifier}.so" in names
         assert "documentation/index.html" in names
         assert all("\\" not in n and not n.startswith("/") for n in names)
         for info in z.infolist():
@@ -71,12 +75,21 @@ def test_identity(md):
     assert de.tolerance is None
 
 
-def test_committed_model_description_is_packaged(fmu):
-    committed = pathlib.Path(__file__).resolve().parents[2] / "modelDescription" / "modelDescription.xml"
+def test_committed_model_description_is_packaged(any_fmu):
+    name = {"QuadBlast": "modelDescription.xml", "QuadBlastLoads": "QuadBlastLoads.xml"}
+    committed = pathlib.Path(__file__).resolve().parents[2] / "modelDescription" / name[pathlib.Path(any_fmu).stem]
     if not committed.is_file():
         pytest.skip("no committed model description next to this suite")
-    with zipfile.ZipFile(fmu) as z:
+    with zipfile.ZipFile(any_fmu) as z:
         assert z.read("modelDescription.xml") == committed.read_bytes()
+
+
+def test_both_archives_carry_the_same_binaries(fmu, loads_fmu):
+    """One library serves both models (by the GUID at fmi2Instantiate)."""
+    with zipfile.ZipFile(fmu) as a, zipfile.ZipFile(loads_fmu) as b:
+        for platform, ext in (("linux64", "so"), ("win64", "dll")):
+            q = a.read(f"binaries/{platform}/QuadBlast.{ext}")
+            assert q == b.read(f"binaries/{platform}/QuadBlastLoads.{ext}"), platform
 
 
 def test_variables_of_spec(variables):

@@ -72,8 +72,9 @@ pub fn test(project: &Project) -> Result<(), Failure> {
         util::run(project.cargo().args(["check", "--release", "-p", "quadblast", "--lib", "--target", target]))?;
     }
 
-    stages.next("stage 2/7: cargo xtask fmu, then the FMU in a Rust host (fmi crate)");
-    let fmu = fmu::build_fmu(project, false)?;
+    stages.next("stage 2/7: cargo xtask fmu, then the FMUs in a Rust host (fmi crate)");
+    let fmus = fmu::build_fmus(project, false)?;
+    let fmu = fmus.quadblast.clone();
     let reference = write_reference(project)?;
     let fmu_arg = fmu.display().to_string();
     tools::run_host(project, &["check", fmu_arg.as_str()])?;
@@ -88,6 +89,7 @@ pub fn test(project: &Project) -> Result<(), Failure> {
     let mut cmd = std::process::Command::new(&python);
     cmd.args(["-m", "pytest", "tests/python", "-q"])
         .env("QUADBLAST_FMU", &fmu)
+        .env("QUADBLAST_LOADS_FMU", &fmus.loads)
         .env("QUADBLAST_REFERENCE", &reference)
         .env("QUADBLAST_KB_POINTS", &kb_points)
         .env("QUADBLAST_CI", "1")
