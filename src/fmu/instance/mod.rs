@@ -488,6 +488,9 @@ impl Instance {
     /// fmi2DoStep of the loads alone, its arguments checked: the pose of the inputs (a
     /// refused pose changes nothing), then the step of `h_model`.
     fn loads_step(&mut self, func: Func, h_model: f64) -> Status {
+        if h_model > crate::model::loads::MAX_STEP {
+            return self.fail(func, &crate::model::loads::too_long(h_model));
+        }
         let pose = match self.pose() {
             Ok(p) => p,
             Err(e) => return self.fail(func, &format!("the inputs were refused: {e}")),

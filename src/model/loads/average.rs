@@ -36,6 +36,28 @@ const DRAG_MOMENT: usize = 3;
 pub(super) const MAX_PANELS: usize = 2000;
 /// The moments' round-off floor, times the force's integral and the largest arm.
 const ROUND_OFF: f64 = 64.0 * f64::EPSILON;
+/// Width of the first panels of a piece: a tenth of the shortest time scale of the
+/// loads after a front (a positive phase lasts 2-10 ms at the standoffs of interest,
+/// the wind decays over W^(1/3) / c_inf, 6 ms at 10 kg), so that no rule's nodes can
+/// straddle a decaying tail unseen. Past INITIAL_PANELS of them the panels double.
+const PANEL_WIDTH: f64 = 1e-3;
+const INITIAL_PANELS: usize = 64;
+
+/// The first panels of the piece [a, b]: PANEL_WIDTH wide, then doubling; one panel
+/// for a piece no longer than 1.5 PANEL_WIDTH.
+fn initial_panels(a: f64, b: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let (mut x, mut w) = (a, PANEL_WIDTH);
+    while b - x > 1.5 * w {
+        out.push((x, x + w));
+        x += w;
+        if out.len() >= INITIAL_PANELS {
+            w *= 2.0;
+        }
+    }
+    out.push((x, b));
+    out
+}
 
 /// The loads at one instant, flattened as [`COMPONENTS`], with |blast force| and
 /// |blast moment|.
@@ -147,7 +169,12 @@ pub fn integrate_step(model: &Model, pose: &Pose, t0: f64, t1: f64, cuts: &[f64]
             model.mode_at(mid, &pose.state_after(mid - t0))
         })
         .collect();
-    let mut panels: Vec<Panel> = bounds.windows(2).enumerate().map(|(i, w)| Panel::new(model, pose, t0, w[0], w[1], i, &modes[i])).collect();
+    let mut panels: Vec<Panel> = Vec::new();
+    for (i, w) in bounds.windows(2).enumerate() {
+        for (a, b) in initial_panels(w[0], w[1]) {
+            panels.push(Panel::new(model, pose, t0, a, b, i, &modes[i]));
+        }
+    }
     let mut evaluations = 15 * panels.len();
     let arm = model.vehicle.offsets.iter().map(|r| r.norm()).fold(0.0, f64::max);
     let (error_ratio, magnitude) = loop {

@@ -19,8 +19,8 @@ pub mod pose;
 mod run;
 pub mod switching;
 
-pub use pose::{Pose, INPUT_NAMES, MIN_QUATERNION_NORM};
-pub use run::{LoadsOutputs, LoadsRun, LoadsStats, OUTPUT_VALUES};
+pub use pose::{Pose, INPUT_NAMES, MAX_POSITION, MAX_RATE, MAX_SPEED, MIN_QUATERNION_NORM};
+pub use run::{too_long, LoadsOutputs, LoadsRun, LoadsStats, MAX_STEP, OUTPUT_VALUES};
 
 #[cfg(test)]
 mod tests;

@@ -7,6 +7,12 @@ use crate::model::error::ModelError;
 
 /// Norm of the attitude quaternion below which the inputs are refused.
 pub const MIN_QUATERNION_NORM: f64 = 1e-6;
+/// Largest magnitude of a position component (m), a velocity component (m/s) and a body
+/// rate (rad/s) the pose may have: far beyond any vehicle (10,000 km, Mach 30), they
+/// keep the extrapolated pose where the blast's fits and their interpolants are built.
+pub const MAX_POSITION: f64 = 1e7;
+pub const MAX_SPEED: f64 = 1e4;
+pub const MAX_RATE: f64 = 1e4;
 
 /// The names of the inputs, in [`Pose::from_inputs`] order.
 pub const INPUT_NAMES: [&str; 13] = ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"];
@@ -29,6 +35,14 @@ impl Pose {
     pub fn from_inputs(u: &[f64; 13]) -> Result<Pose, ModelError> {
         if let Some(i) = u.iter().position(|v| !v.is_finite()) {
             return Err(ModelError::BadInput(format!("input {} = {} is not a finite number", INPUT_NAMES[i], u[i])));
+        }
+        for (range, bound, unit) in [(0..3, MAX_POSITION, "m"), (3..6, MAX_SPEED, "m/s"), (10..13, MAX_RATE, "rad/s")] {
+            if let Some(i) = range.clone().find(|&i| u[i].abs() > bound) {
+                return Err(ModelError::BadInput(format!(
+                    "input {} = {} is out of range: allowed [-{bound:e}, {bound:e}] {unit}",
+                    INPUT_NAMES[i], u[i]
+                )));
+            }
         }
         let q = [u[6], u[7], u[8], u[9]];
         // (Scaled first, so that a norm of 1e-200 or 1e200 does not under- or overflow.)
@@ -102,6 +116,11 @@ mod tests {
             assert!(e.contains("qw, qx, qy, qz") && e.contains("below 1e-6"), "{e}");
         }
         // Tiny and huge but usable quaternions are normalised.
+        let mut far = inputs([1.0, 0.0, 0.0, 0.0], [0.0; 3]);
+        far[1] = -2e7;
+        assert!(Pose::from_inputs(&far).unwrap_err().to_string().contains("input y = -20000000 is out of range: allowed [-1e7, 1e7] m"));
+        let fast = inputs([1.0, 0.0, 0.0, 0.0], [0.0, 2e4, 0.0]);
+        assert!(Pose::from_inputs(&fast).unwrap_err().to_string().contains("input q = 20000 is out of range"));
         for q in [[2e-6, 0.0, 0.0, 0.0], [3e200, 4e200, 0.0, 0.0]] {
             let p = Pose::from_inputs(&inputs(q, [0.0; 3])).unwrap();
             let n: f64 = p.attitude.iter().map(|v| v * v).sum();

@@ -38,6 +38,10 @@ pub struct LoadsOutputs {
     pub wind: [f64; 3],
 }
 
+/// The longest communication step (s) the pose is extrapolated over; a longer one is
+/// refused (split it).
+pub const MAX_STEP: f64 = 100.0;
+
 /// The number of values in [`LoadsOutputs::values`].
 pub const OUTPUT_VALUES: usize = 39;
 
@@ -109,6 +113,11 @@ pub struct LoadsRun {
     pub(super) stats: LoadsStats,
 }
 
+/// The refusal of a step longer than [`MAX_STEP`].
+pub fn too_long(h: f64) -> String {
+    format!("communicationStepSize = {h} s is longer than the {MAX_STEP} s the pose is extrapolated over: split it into shorter steps")
+}
+
 fn v3(v: Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
@@ -173,6 +182,9 @@ impl LoadsRun {
         }
         if !(h > 0.0 && h.is_finite()) {
             return Err(ModelError::BadStep(format!("communication step size {h} must be positive and finite")));
+        }
+        if h > MAX_STEP {
+            return Err(ModelError::BadStep(too_long(h)));
         }
         let (t0, t1) = (self.time, self.time + h);
         if !(t1 > t0) {

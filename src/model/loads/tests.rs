@@ -244,3 +244,33 @@ fn on_the_flight_s_trajectory_the_impulse_is_the_flight_s() {
     assert!((run.outputs().peak_blast_force - flight.outputs().peak_blast_force).abs() < 1e-3 * flight.outputs().peak_blast_force);
 }
 
+
+
+#[test]
+fn a_long_step_sees_the_whole_tail() {
+    // One step of 5 s against 5000 steps of 1 ms, at rest (the pose the same in both):
+    // the impulse of the blast and the drag agree, and a step over 100 s is refused.
+    let p = Parameters::default();
+    let pose = at_rest(&p);
+    let mut long = LoadsRun::new(&p, 0.0, None).unwrap();
+    long.advance(&pose, 5.0).unwrap();
+    let mut short = LoadsRun::new(&p, 0.0, None).unwrap();
+    let mut drag = [0.0; 3];
+    for _ in 0..5000 {
+        short.advance(&pose, 1e-3).unwrap();
+        for k in 0..3 {
+            drag[k] += short.outputs().mean_drag_force[k] * 1e-3;
+        }
+    }
+    let (a, b) = (long.outputs(), short.outputs());
+    // The net impulse of the full waveform vanishes (the Friedlander integrates to 0 at
+    // every point): against the positive phase's 0.9 N s.
+    for k in 0..3 {
+        assert!((a.blast_impulse[k] - b.blast_impulse[k]).abs() < 1e-10, "{k}: {:?} vs {:?}", a.blast_impulse, b.blast_impulse);
+        assert!((a.mean_drag_force[k] * 5.0 - drag[k]).abs() < 1e-9 * drag[1].abs().max(1.0), "{k}: {} vs {}", a.mean_drag_force[k] * 5.0, drag[k]);
+    }
+    assert!(drag[1] > 1.0, "the wind's drag impulse: {drag:?}");
+    assert!((a.peak_blast_force - b.peak_blast_force).abs() <= 1e-9 * b.peak_blast_force, "{} vs {}", a.peak_blast_force, b.peak_blast_force);
+    let e = LoadsRun::new(&p, 0.0, None).unwrap().advance(&pose, 100.5).unwrap_err();
+    assert!(e.to_string().contains("split it"), "{e}");
+}
