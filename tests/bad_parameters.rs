@@ -3,8 +3,9 @@
 //! - Every invalid value of every real parameter (SPEC 8.2 "Allowed ranges", written
 //!   out here independently of the model's table) is accepted by fmi2SetReal and
 //!   refused at fmi2ExitInitializationMode with fmi2Error and one message naming the
-//!   variable, its value and the allowed range; the boundary values themselves are
-//!   accepted; a sphere on the charge is refused; fmi2Reset recovers.
+//!   variable, its value and the allowed range, by each model that has the parameter;
+//!   the boundary values themselves are accepted; a sphere on the charge is refused;
+//!   fmi2Reset recovers.
 //! - Extreme but valid scenarios run, stay finite, and log each validity-range warning
 //!   once (SPEC 3.6).
 
@@ -121,7 +122,7 @@ fn the_table_covers_every_checked_parameter() {
 /// Sets `name = value` before initialization; the result of fmi2ExitInitializationMode
 /// and the error messages logged there.
 fn exit_with(fmu: &Fmu, names: &[&str], values: &[f64]) -> (u32, Vec<Entry>) {
-    let vr: Vec<u32> = names.iter().map(|n| vr_of(n)).collect();
+    let vr: Vec<u32> = names.iter().map(|n| fmu.vr(n)).collect();
     assert_eq!(fmu.set_real(&vr, values), OK, "fmi2SetReal accepts any value before initialization");
     assert_eq!(fmu.setup(0.0, Some(0.09)), OK);
     assert_eq!(fmu.enter(), OK);
@@ -133,35 +134,41 @@ fn exit_with(fmu: &Fmu, names: &[&str], values: &[f64]) -> (u32, Vec<Entry>) {
 
 #[test]
 fn every_invalid_value_is_refused_at_exit_initialization_mode() {
-    let fmu = Fmu::new("bad", false);
-    let mut refused = 0;
-    for &(name, class) in RANGES.iter().filter(|(name, _)| quadblast::variables::by_name(name).is_some()) {
-        let allowed = Parameters::range_text(name).expect("a range text");
-        for value in class.bad() {
-            let (s, errors) = exit_with(&fmu, &[name], &[value]);
-            assert_eq!(s, ERROR, "{name} = {value} was accepted");
-            assert_eq!(errors.len(), 1, "{name} = {value}: {errors:?}");
-            let e = &errors[0];
-            assert_eq!(e.category, "logStatusError");
-            let text = e.text();
-            for needle in ["fmi2ExitInitializationMode", name, &format!(" = {value} "), allowed] {
-                assert!(text.contains(needle), "{name} = {value}: {text:?} lacks {needle:?}");
+    for model in MODELS {
+        let fmu = Fmu::of(model, "bad", false);
+        let (mut refused, mut checked) = (0, 0);
+        for &(name, class) in RANGES.iter().filter(|(name, _)| model.by_name(name).is_some()) {
+            checked += 1;
+            let allowed = Parameters::range_text(name).expect("a range text");
+            for value in class.bad() {
+                let (s, errors) = exit_with(&fmu, &[name], &[value]);
+                assert_eq!(s, ERROR, "{}: {name} = {value} was accepted", model.name);
+                assert_eq!(errors.len(), 1, "{name} = {value}: {errors:?}");
+                let e = &errors[0];
+                assert_eq!(e.category, "logStatusError");
+                let text = e.text();
+                for needle in ["fmi2ExitInitializationMode", name, &format!(" = {value} "), allowed] {
+                    assert!(text.contains(needle), "{name} = {value}: {text:?} lacks {needle:?}");
+                }
+                // State error: no step; fmi2Reset recovers to the start values.
+                assert_eq!(fmu.step(0.0, 1e-4), ERROR);
+                assert_eq!(fmu.reset(), OK);
+                refused += 1;
             }
-            // State error: no step; fmi2Reset recovers to the start values.
-            assert_eq!(fmu.step(0.0, 1e-4), ERROR);
-            assert_eq!(fmu.reset(), OK);
-            refused += 1;
+            for &value in class.edge() {
+                let (s, errors) = exit_with(&fmu, &[name], &[value]);
+                assert_eq!(s, OK, "{}: {name} = {value} (inside the range) was refused: {errors:?}", model.name);
+                assert_eq!(fmu.reset(), OK);
+            }
         }
-        for &value in class.edge() {
-            let (s, errors) = exit_with(&fmu, &[name], &[value]);
-            assert_eq!(s, OK, "{name} = {value} (inside the range) was refused: {errors:?}");
-            assert_eq!(fmu.reset(), OK);
-        }
+        // Every real parameter of the model's table is among them.
+        let reals = model.variables.iter().filter(|v| matches!(v.access, quadblast::variables::Access::Real { .. })).count();
+        assert_eq!(checked, reals, "{}", model.name);
+        // After all that, the defaults still run.
+        fmu.init(0.0, Some(0.09));
+        assert_eq!(fmu.step(0.0, 1e-3), OK);
+        assert!(refused > 2 * checked, "{}: {refused} refusals", model.name);
     }
-    // After all that, the defaults still run.
-    fmu.init(0.0, Some(0.09));
-    assert_eq!(fmu.step(0.0, 1e-3), OK);
-    assert!(refused > 39 * 3);
 }
 
 #[test]
@@ -262,6 +269,27 @@ fn half_a_metre_from_the_charge() {
     // Thrown away from the charge (up and along +y), hard.
     assert!(out(&v, "peak_blast_force") > 1e5, "{}", out(&v, "peak_blast_force"));
     assert!(out(&v, "vy") > 1.0 && out(&v, "vz") < -1.0, "{v:?}");
+}
+
+#[test]
+fn the_loads_alone_at_half_a_metre_warn_once_each_too() {
+    // The pose 0.5 m from the charge (S = 0.23): the same three warnings as the flight,
+    // given at fmi2ExitInitializationMode from the pose inputs, and finite loads.
+    let fmu = Fmu::of(&LOADS, "extreme", true);
+    let (y, z) = (0.25, -0.5 * 3f64.sqrt() / 2.0);
+    assert_eq!(fmu.set_real(&[fmu.vr("y"), fmu.vr("z")], &[y, z]), OK);
+    fmu.init(0.0, None);
+    let outputs = output_vrs_of(&LOADS);
+    for k in 0..300 {
+        assert_eq!(fmu.step(k as f64 * 1e-4, 1e-4), OK, "{:?}", fmu.host.entries().last());
+        let (s, v) = fmu.get_real(&outputs);
+        assert_eq!(s, OK);
+        assert!(v.iter().all(|x| x.is_finite()), "step {k}: {v:?}");
+    }
+    let w = warnings(&fmu.host.entries());
+    assert_eq!((w.sadovskiy, w.dewey, w.mach), (1, 1, 1), "{w:?}");
+    assert!(w.other.is_empty(), "{w:?}");
+    assert!(fmu.real(fmu.vr("peak_blast_force")) > 1e5);
 }
 
 #[test]

@@ -22,6 +22,10 @@
 //! After each episode every surviving instance is reset and runs a correct sequence
 //! whose outputs must equal, bit for bit, the model crate run directly.
 //!
+//! One run fuzzes one model of the binary ([`fuzzed_call_sequences`]: QuadBlast;
+//! [`fuzzed_call_sequences_of_the_loads_alone`]: QuadBlastLoads, whose inputs are the
+//! pose, refused at fmi2DoStep when the quaternion vanishes or the pose is out of range).
+//!
 //! `QUADBLAST_FUZZ_CALLS` (default 20000 in `cargo test`; `cargo xtask test` runs 100000
 //! against the packaged binary) and `QUADBLAST_FUZZ_SEED` choose the run;
 //! `cargo xtask fuzz --calls N --seed S` sets them.
@@ -37,8 +41,9 @@ mod states;
 use common::*;
 use quadblast::fmu::fmi2::*;
 use quadblast::variables::Causality;
+use quadblast::model::loads::{LoadsRun, Pose};
 use quadblast::model::{Parameters, Simulation};
-use quadblast::variables::{self, Access, Kind, Start, VARIABLES};
+use quadblast::variables::{Access, Kind, ModelKind, ModelTable, Start};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, CString};
 use std::ptr;
@@ -91,6 +96,8 @@ struct Stats {
 }
 
 struct Fuzzer {
+    /// The model fuzzed.
+    model: &'static ModelTable,
     rng: Rng,
     vars: Vars,
     slots: Vec<Option<Slot>>,
@@ -109,36 +116,53 @@ const RECOVERY_STOP: f64 = 0.02;
 const RECOVERY_H: f64 = 2e-4;
 const RECOVERY_STEPS: usize = 100;
 
-fn reference_run() -> Vec<u64> {
+fn reference_run(model: &'static ModelTable) -> Vec<u64> {
     let p = Parameters::default();
-    let mut sim = Simulation::new(&p, 0.0, variables::INPUT_START, None, Some(RECOVERY_STOP)).expect("defaults are valid");
     let mut out = Vec::new();
-    for n in 0..RECOVERY_STEPS {
-        let t = n as f64 * RECOVERY_H;
-        let end = (n + 1) as f64 * RECOVERY_H;
-        sim.advance(end.min(RECOVERY_STOP) - t).expect("reference step");
-        if n % 10 == 9 {
-            out.extend(model_output_bits(&sim));
+    match model.kind {
+        ModelKind::Flight => {
+            let mut sim = Simulation::new(&p, 0.0, quadblast::variables::INPUT_START, None, Some(RECOVERY_STOP)).expect("defaults are valid");
+            for n in 0..RECOVERY_STEPS {
+                let t = n as f64 * RECOVERY_H;
+                let end = (n + 1) as f64 * RECOVERY_H;
+                sim.advance(end.min(RECOVERY_STOP) - t).expect("reference step");
+                if n % 10 == 9 {
+                    out.extend(model_output_bits(&sim));
+                }
+            }
+        }
+        ModelKind::Loads => {
+            let pose = Pose::from_inputs(&quadblast::variables::LOADS_INPUT_START).expect("the start pose is valid");
+            let mut run = LoadsRun::new(&p, 0.0, Some(&pose)).expect("defaults are valid");
+            for n in 0..RECOVERY_STEPS {
+                let t = n as f64 * RECOVERY_H;
+                let end = (n + 1) as f64 * RECOVERY_H;
+                run.advance(&pose, end.min(RECOVERY_STOP) - t).expect("reference step");
+                if n % 10 == 9 {
+                    out.extend(loads_output_bits(&run));
+                }
+            }
         }
     }
     out
 }
 
 impl Fuzzer {
-    fn new(seed: u64) -> Fuzzer {
+    fn new(model: &'static ModelTable, seed: u64) -> Fuzzer {
         let mut rng = Rng(seed);
         let mut foreign = Box::new([0u64; 64]);
         for w in foreign.iter_mut() {
             *w = rng.next();
         }
         Fuzzer {
+            model,
             rng,
-            vars: vars(),
+            vars: vars(model),
             slots: (0..3).map(|_| None).collect(),
             saved: Vec::new(),
             bytes: Vec::new(),
             stats: Stats::default(),
-            reference: reference_run(),
+            reference: reference_run(model),
             foreign,
             trace: Vec::new(),
         }
@@ -245,7 +269,7 @@ impl Fuzzer {
         let api = api();
         let host = Arc::new(Host::default());
         let variant = self.rng.below(12);
-        let good_guid = guid();
+        let good_guid = guid_of(self.model);
         let wrong_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
         let name = CString::new(format!("fuzz {k} %s %d #1# {}", self.stats.calls)).unwrap();
         let resources = [
@@ -291,7 +315,7 @@ impl Fuzzer {
             self.fail(&format!("fmi2Instantiate logged an error: {log:?}"));
         }
         let _ = functions; // copied by the FMU: may go now
-        self.slots[k] = Some(Slot { fmu: Fmu { c, host, api }, shadow: Shadow::start_values(), has_logger: with_logger, discard_logged: logging_on });
+        self.slots[k] = Some(Slot { fmu: Fmu { c, host, api, model: self.model }, shadow: Shadow::start_values(self.model), has_logger: with_logger, discard_logged: logging_on });
     }
 
     fn free_instance(&mut self, i: usize) {
@@ -416,8 +440,9 @@ impl Fuzzer {
             let calls = 3 + 1 + RECOVERY_STEPS as u64 + RECOVERY_STEPS as u64 / 10;
             self.stats.calls += calls;
             self.stats.recoveries += 1;
+            let model = self.model;
             let sh = self.sh(i);
-            *sh = Shadow::start_values();
+            *sh = Shadow::start_values(model);
             sh.st = St::StepComplete;
             sh.has_sim = true;
             sh.stop = Some(RECOVERY_STOP);
@@ -433,7 +458,7 @@ impl Fuzzer {
         self.recover_all();
         // Free every state (through any live instance; make one if needed).
         if !self.saved.is_empty() {
-            let helper = Fmu::new("cleanup", false);
+            let helper = Fmu::of(self.model, "cleanup", false);
             for s in self.saved.drain(..) {
                 helper.free_state(s.ptr);
                 self.stats.calls += 1;
@@ -455,11 +480,11 @@ fn env_u64(name: &str, default: u64) -> u64 {
     }
 }
 
-#[test]
-fn fuzzed_call_sequences() {
+/// `calls` fuzzed calls (at least) into instances of `model`.
+fn fuzz(model: &'static ModelTable) {
     let calls = env_u64("QUADBLAST_FUZZ_CALLS", 20_000);
     let seed = env_u64("QUADBLAST_FUZZ_SEED", 0x5eed_2026_1213);
-    let mut f = Fuzzer::new(seed);
+    let mut f = Fuzzer::new(model, seed);
     let started = std::time::Instant::now();
     let mut episode_end = 0u64;
     while f.stats.calls < calls {
@@ -480,7 +505,8 @@ fn fuzzed_call_sequences() {
     let missing: Vec<&&str> = FUNCTION_NAMES.iter().filter(|n| !f.stats.by_function.contains_key(**n)).collect();
     let s = &f.stats;
     eprintln!(
-        "fuzz: seed {seed:#x}, {} calls into {} ({} per-function), {} illegal-sequence refusals, {} other refusals, {} model failures, {} episodes, {} recovery runs equal to the model crate, {:.1} s",
+        "fuzz {}: seed {seed:#x}, {} calls into {} ({} per-function), {} illegal-sequence refusals, {} other refusals, {} model failures, {} episodes, {} recovery runs equal to the model crate, {:.1} s",
+        model.name,
         s.calls,
         api().path.display(),
         s.by_function.len(),
@@ -491,13 +517,23 @@ fn fuzzed_call_sequences() {
         s.recoveries,
         started.elapsed().as_secs_f64()
     );
-    eprintln!("fuzz: calls per function: {:?}", s.by_function);
+    eprintln!("fuzz {}: calls per function: {:?}", model.name, s.by_function);
     for m in &s.failure_messages {
-        eprintln!("fuzz: model failure: {m}");
+        eprintln!("fuzz {}: model failure: {m}", model.name);
     }
     assert!(missing.is_empty(), "functions never called: {missing:?}");
     assert!(s.calls >= calls);
     assert!(s.illegal > 0 && s.recoveries > 0);
+}
+
+#[test]
+fn fuzzed_call_sequences() {
+    fuzz(&QUADBLAST);
+}
+
+#[test]
+fn fuzzed_call_sequences_of_the_loads_alone() {
+    fuzz(&LOADS);
 }
 
 /// The fuzzer's building blocks check what they claim (a wrong prediction must fail).

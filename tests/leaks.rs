@@ -1,6 +1,6 @@
 //! The leak-check cycle: instantiate / setup / initialize / 10 steps / get,
 //! serialize, deserialize, set and free FMU states / a few refused calls / terminate /
-//! free, through the built shared library's C ABI.
+//! free, through the built shared library's C ABI, for each model it serves in turn.
 //!
 //! `cargo test` runs `QUADBLAST_LEAK_CYCLES` cycles (default 200) natively and checks
 //! that every cycle gives the same outputs; `cargo xtask leaks [--cycles N]` runs this
@@ -16,10 +16,11 @@ fn cycles() -> usize {
     std::env::var("QUADBLAST_LEAK_CYCLES").ok().filter(|s| !s.is_empty()).map_or(200, |s| s.parse().expect("QUADBLAST_LEAK_CYCLES"))
 }
 
-/// One cycle; returns the outputs after the 10th step and after the restored state's step.
-fn cycle(k: usize) -> Vec<u64> {
+/// One cycle of `model`; returns the outputs after the 10th step and after the restored
+/// state's step.
+fn cycle(model: &'static ModelTable, k: usize) -> Vec<u64> {
     let api = api();
-    let fmu = Fmu::new(&format!("leak {k}"), k % 2 == 0);
+    let fmu = Fmu::of(model, &format!("leak {k}"), k % 2 == 0);
     // Refused calls allocate messages too.
     assert_eq!(fmu.step(0.0, 1e-3), ERROR);
     assert_eq!(fmu.set_real(&[100], &[1.0]), ERROR);
@@ -27,6 +28,14 @@ fn cycle(k: usize) -> Vec<u64> {
     assert_eq!(fmu.enter(), OK);
     assert_eq!(fmu.exit(), OK);
     let h = 1e-4; // the default experiment's step size
+    if model.kind == ModelKind::Loads {
+        // A refused pose allocates a message; then a moving one.
+        let q = [fmu.vr("qw"), fmu.vr("qx"), fmu.vr("qy"), fmu.vr("qz")];
+        assert_eq!(fmu.set_real(&q, &[0.0; 4]), OK);
+        assert_eq!(fmu.step(0.0, h), ERROR);
+        let vr: Vec<u32> = quadblast::model::loads::INPUT_NAMES.iter().map(|n| fmu.vr(n)).collect();
+        assert_eq!(fmu.set_real(&vr, &grid_pose_inputs(1, 0.0)), OK);
+    }
     for n in 0..10 {
         assert_eq!(fmu.step(n as f64 * h, h), OK);
     }
@@ -59,9 +68,10 @@ fn cycle(k: usize) -> Vec<u64> {
 #[test]
 fn leak_cycles() {
     let n = cycles();
-    let first = cycle(0);
+    let first: Vec<Vec<u64>> = MODELS.iter().map(|m| cycle(m, 0)).collect();
     for k in 1..n {
-        assert!(cycle(k) == first, "cycle {k} gave other outputs");
+        let m = k % MODELS.len();
+        assert!(cycle(MODELS[m], k) == first[m], "cycle {k} ({}) gave other outputs", MODELS[m].name);
     }
     if std::env::var_os("QUADBLAST_LEAK_SELFTEST").is_some() {
         // Proves the valgrind check can fail: 4096 bytes nobody points to any more.

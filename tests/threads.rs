@@ -1,9 +1,11 @@
-//! Threads and determinism, through the built shared library's C ABI:
+//! Threads and determinism, through the built shared library's C ABI, for both models
+//! it serves (QuadBlast on the grid's initial positions, QuadBlastLoads on a pose moving
+//! through each of them):
 //!
 //! - 8 threads, each running instances over the paper's 36-case grid (SPEC 8.3) at the
 //!   same time, two instances of different cases stepped in turn in each thread, give
 //!   outputs bit-identical to a serial run of the same cases: instances are independent
-//!   within a thread and across threads;
+//!   within a thread and across threads, and instances of both models run at once;
 //! - the same scenario run in two separate processes gives bit-identical outputs (and
 //!   equal to the run in this process).
 
@@ -15,17 +17,29 @@ use std::process::Command;
 const THREADS: usize = 8;
 const CASES: usize = 36;
 
+/// The model of thread t's cases: the threads alternate, so both run at once.
+fn model_of(t: usize) -> &'static ModelTable {
+    MODELS[t % MODELS.len()]
+}
+
 #[test]
 fn eight_threads_over_the_grid_equal_the_serial_run() {
-    let serial: Vec<Vec<u64>> = (0..CASES)
-        .map(|k| {
-            let fmu = Fmu::new(&format!("serial {k}"), false);
-            run_grid_case(&fmu, k)
+    let serial: Vec<Vec<Vec<u64>>> = MODELS
+        .iter()
+        .map(|&model| {
+            (0..CASES)
+                .map(|k| {
+                    let fmu = Fmu::of(model, &format!("serial {} {k}", model.name), false);
+                    run_grid_case(&fmu, k)
+                })
+                .collect()
         })
         .collect();
     // The cases differ (a test that compares equal things proves nothing).
-    for k in 1..CASES {
-        assert_ne!(serial[k], serial[0], "case {k} equals case 0");
+    for runs in &serial {
+        for k in 1..CASES {
+            assert_ne!(runs[k], runs[0], "case {k} equals case 0");
+        }
     }
     let barrier = std::sync::Arc::new(std::sync::Barrier::new(THREADS));
     let handles: Vec<_> = (0..THREADS)
@@ -36,11 +50,12 @@ fn eight_threads_over_the_grid_equal_the_serial_run() {
                 // Each thread walks the grid from its own starting case, so that
                 // different cases run at the same time; two instances of different cases
                 // live at once, their steps interleaved.
+                let model = model_of(t);
                 let mut results = vec![Vec::new(); CASES];
                 for j in (0..CASES).step_by(2) {
                     let (a, b) = ((t * 5 + j) % CASES, (t * 5 + j + 1) % CASES);
-                    let fa = Fmu::new(&format!("thread {t} case {a}"), t % 2 == 0);
-                    let fb = Fmu::new(&format!("thread {t} case {b}"), false);
+                    let fa = Fmu::of(model, &format!("thread {t} case {a}"), t % 4 < 2);
+                    let fb = Fmu::of(model, &format!("thread {t} case {b}"), false);
                     (results[a], results[b]) = run_grid_cases_interleaved(&fa, a, &fb, b);
                 }
                 results
@@ -49,40 +64,51 @@ fn eight_threads_over_the_grid_equal_the_serial_run() {
         .collect();
     for (t, h) in handles.into_iter().enumerate() {
         let results = h.join().expect("thread panicked");
+        let m = MODELS.iter().position(|m| std::ptr::eq(*m, model_of(t))).unwrap();
         for k in 0..CASES {
-            assert!(results[k] == serial[k], "thread {t}, case {k}: outputs differ from the serial run");
+            assert!(results[k] == serial[m][k], "thread {t} ({}), case {k}: outputs differ from the serial run", model_of(t).name);
         }
     }
 }
 
 /// The scenario of the determinism check: grid case 1 (the default scenario) with thrust
-/// changes at communication points, an FMU state saved, serialized and restored.
+/// changes at communication points (the loads alone: its moving pose), an FMU state
+/// saved, serialized and restored; both models, one after the other.
 fn scenario() -> Vec<u64> {
-    let fmu = Fmu::new("determinism", false);
-    fmu.init(0.0, Some(0.09));
-    let thrust = [vr_of("thrust_1"), vr_of("thrust_2"), vr_of("thrust_3"), vr_of("thrust_4")];
     let mut out = Vec::new();
-    let mut t = 0.0;
-    let h = 1e-4;
-    for n in 0..900 {
-        if n % 150 == 75 {
-            let k = n as f64 / 900.0;
-            assert_eq!(fmu.set_real(&thrust, &[4.905 + k, 4.905 - k, 4.905, 4.905 + 0.5 * k]), OK);
-        }
-        if n == 450 {
-            // Through the serialized form and back.
-            let s = fmu.get_state();
-            let bytes = fmu.serialize(s);
-            fmu.free_state(s);
-            let (status, s) = fmu.deserialize(&bytes);
-            assert_eq!(status, OK);
-            assert_eq!(fmu.set_state(s), OK);
-            fmu.free_state(s);
-        }
-        assert_eq!(fmu.step(t, h), OK, "{:?}", fmu.host.entries().last());
-        t += h;
-        if n % 5 == 4 {
-            out.extend(fmu.output_bits());
+    for model in MODELS {
+        let fmu = Fmu::of(model, "determinism", false);
+        fmu.init(0.0, Some(0.09));
+        let h = 1e-4;
+        let mut t = 0.0;
+        for n in 0..900 {
+            match model.kind {
+                ModelKind::Flight if n % 150 == 75 => {
+                    let thrust = [vr_of("thrust_1"), vr_of("thrust_2"), vr_of("thrust_3"), vr_of("thrust_4")];
+                    let k = n as f64 / 900.0;
+                    assert_eq!(fmu.set_real(&thrust, &[4.905 + k, 4.905 - k, 4.905, 4.905 + 0.5 * k]), OK);
+                }
+                ModelKind::Loads => {
+                    let vr: Vec<u32> = quadblast::model::loads::INPUT_NAMES.iter().map(|n| fmu.vr(n)).collect();
+                    assert_eq!(fmu.set_real(&vr, &grid_pose_inputs(1, t)), OK);
+                }
+                _ => {}
+            }
+            if n == 450 {
+                // Through the serialized form and back.
+                let s = fmu.get_state();
+                let bytes = fmu.serialize(s);
+                fmu.free_state(s);
+                let (status, s) = fmu.deserialize(&bytes);
+                assert_eq!(status, OK);
+                assert_eq!(fmu.set_state(s), OK);
+                fmu.free_state(s);
+            }
+            assert_eq!(fmu.step(t, h), OK, "{:?}", fmu.host.entries().last());
+            t += h;
+            if n % 5 == 4 {
+                out.extend(fmu.output_bits());
+            }
         }
     }
     out
@@ -120,9 +146,11 @@ fn two_processes_give_identical_outputs() {
     }
     std::fs::remove_dir_all(&dir).ok();
     let here = scenario();
-    assert_eq!(runs[0].len(), 37 * 180);
+    let (nq, nl) = (output_vrs_of(&QUADBLAST).len(), output_vrs_of(&LOADS).len());
+    assert_eq!(runs[0].len(), (nq + nl) * 180);
     assert!(runs[0] == runs[1], "two processes gave different outputs");
     assert!(runs[0] == here, "a child process and this one gave different outputs");
-    // The scenario is not trivial: the thrust changes moved the vehicle.
-    assert_ne!(runs[0][..37], runs[0][runs[0].len() - 37..]);
+    // The scenario is not trivial: the thrust changes moved the vehicle, the pulse loaded it.
+    assert_ne!(runs[0][..nq], runs[0][nq * 179..nq * 180]);
+    assert_ne!(runs[0][nq * 180..nq * 180 + nl], runs[0][runs[0].len() - nl..]);
 }

@@ -1,5 +1,6 @@
 //! The tests' FMI host: calls the 34 FMI 2.0 functions through their C ABI, with a
-//! logger callback that records every message.
+//! logger callback that records every message, for either model the binary serves
+//! (QuadBlast or QuadBlastLoads, [`Fmu::of`]).
 //!
 //! The functions come from the built shared library (the FMU binary, loaded with
 //! libloading: [`api`]) or from the rlib the tests link ([`rlib_api`], the same code
@@ -234,8 +235,14 @@ pub fn callbacks(host: &Host, with_logger: bool) -> fmi2CallbackFunctions {
     }
 }
 
+/// QuadBlast's GUID.
 pub fn guid() -> CString {
-    CString::new(quadblast::variables::guid()).unwrap()
+    guid_of(&QUADBLAST)
+}
+
+/// The GUID of `model`.
+pub fn guid_of(model: &ModelTable) -> CString {
+    CString::new(model.guid_str()).unwrap()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -278,23 +285,40 @@ pub struct Fmu {
     pub c: fmi2Component,
     pub host: Arc<Host>,
     pub api: &'static Api,
+    /// The model it was instantiated as.
+    pub model: &'static ModelTable,
 }
 
 // The FMU has no global state: an instance may move to another thread.
 unsafe impl Send for Fmu {}
 
 impl Fmu {
-    /// An instance of the loaded library.
+    /// A QuadBlast instance of the loaded library.
     pub fn new(name: &str, logging_on: bool) -> Fmu {
-        Fmu::with_api(api(), name, logging_on)
+        Fmu::of(&QUADBLAST, name, logging_on)
     }
 
-    /// An instance of `api`'s functions.
+    /// An instance of `model` from the loaded library.
+    pub fn of(model: &'static ModelTable, name: &str, logging_on: bool) -> Fmu {
+        Fmu::with_api_of(api(), model, name, logging_on)
+    }
+
+    /// A QuadBlast instance of `api`'s functions.
     pub fn with_api(api: &'static Api, name: &str, logging_on: bool) -> Fmu {
-        let guid = quadblast::variables::guid();
-        let (c, host) = instantiate_with(api, Some(name), fmi2Type_fmi2CoSimulation, Some(&guid), Some("file:///tmp/QuadBlast/resources"), true, logging_on);
+        Fmu::with_api_of(api, &QUADBLAST, name, logging_on)
+    }
+
+    /// An instance of `model` from `api`'s functions.
+    pub fn with_api_of(api: &'static Api, model: &'static ModelTable, name: &str, logging_on: bool) -> Fmu {
+        let guid = model.guid_str();
+        let (c, host) = instantiate_with(api, Some(name), fmi2Type_fmi2CoSimulation, Some(guid), Some("file:///tmp/QuadBlast/resources"), true, logging_on);
         assert!(!c.is_null(), "fmi2Instantiate failed: {:?}", host.entries());
-        Fmu { c, host, api }
+        Fmu { c, host, api, model }
+    }
+
+    /// The value reference of the instance's variable `name`.
+    pub fn vr(&self, name: &str) -> u32 {
+        vr_in(self.model, name)
     }
 
     /// The messages logged so far; fails if the FMU called the logger with a NULL string.
@@ -410,7 +434,7 @@ impl Fmu {
     }
     /// Every output (value references in table order), as bits.
     pub fn output_bits(&self) -> Vec<u64> {
-        let (s, v) = self.get_real(&output_vrs());
+        let (s, v) = self.get_real(&output_vrs_of(self.model));
         assert_eq!(s, OK, "{:?}", self.host.entries().last());
         v.iter().map(|x| x.to_bits()).collect()
     }
@@ -426,25 +450,55 @@ impl Drop for Fmu {
 // Variables and the reference (the model crate run directly)
 // ---------------------------------------------------------------------------------------
 
-use quadblast::variables::Causality;
-use quadblast::variables::{Access, VARIABLES};
+use quadblast::model::loads::{LoadsRun, Pose};
+#[allow(unused_imports)] // (each test uses some)
+pub use quadblast::variables::{ModelKind, ModelTable, LOADS, MODELS, QUADBLAST};
+use quadblast::variables::{Access, Causality};
 
+/// QuadBlast's outputs' value references, in table order.
 pub fn output_vrs() -> Vec<u32> {
-    VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect()
+    output_vrs_of(&QUADBLAST)
 }
 
+/// `model`'s outputs' value references, in table order.
+pub fn output_vrs_of(model: &ModelTable) -> Vec<u32> {
+    model.variables.iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect()
+}
+
+/// The value reference of QuadBlast's variable `name`.
 pub fn vr_of(name: &str) -> u32 {
-    quadblast::variables::by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    vr_in(&QUADBLAST, name)
+}
+
+/// The value reference of `model`'s variable `name`.
+pub fn vr_in(model: &ModelTable, name: &str) -> u32 {
+    model.by_name(name).unwrap_or_else(|| panic!("{} has no variable {name}", model.name)).vr
 }
 
 /// The outputs of a model-crate simulation, in [`output_vrs`] order, as bits.
 pub fn model_output_bits(sim: &quadblast::model::Simulation) -> Vec<u64> {
     let o = sim.outputs();
-    VARIABLES
+    QUADBLAST
+        .variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .map(|v| match v.access {
             Access::Output(get) => get(&o).to_bits(),
+            _ => unreachable!("an output reads the outputs"),
+        })
+        .collect()
+}
+
+/// The outputs of a model-crate run of the loads alone, in `output_vrs_of(&LOADS)`
+/// order, as bits.
+pub fn loads_output_bits(run: &LoadsRun) -> Vec<u64> {
+    let o = run.outputs();
+    LOADS
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| match v.access {
+            Access::LoadsOutput(get) => get(&o).to_bits(),
             _ => unreachable!("an output reads the outputs"),
         })
         .collect()
@@ -457,20 +511,41 @@ pub fn grid_case(k: usize) -> (f64, [f64; 3]) {
     (d0, [p.initial_x, p.initial_y, p.initial_z])
 }
 
+/// The pose the loads alone are given in grid case k: the case's position, moving,
+/// tilted and turning; the inputs of step n are this motion at n h.
+pub fn grid_pose(k: usize) -> Pose {
+    let (_, x) = grid_case(k);
+    let q = quadblast::model::dynamics::quaternion_from_euler(0.1, -0.05, 0.2);
+    Pose::from_inputs(&[x[0], x[1], x[2], 1.0, -0.5, 0.3, q[0], q[1], q[2], q[3], 1.0, -0.5, 2.0]).expect("a valid pose")
+}
+
+/// The inputs of the loads alone `tau` seconds into grid case k's motion.
+pub fn grid_pose_inputs(k: usize, tau: f64) -> [f64; 13] {
+    let y = grid_pose(k).state_after(tau);
+    std::array::from_fn(|i| y[i])
+}
+
 /// A grid case's run: 900 steps of GRID_H (90 ms), outputs after every 10th step.
 const GRID_STEPS: usize = 900;
 const GRID_H: f64 = 1e-4;
 
-/// Grid case k's initial position set and the instance initialized (stop 90 ms).
+/// Grid case k set up (QuadBlast: its initial position; the loads alone: the pose at
+/// each step) and the instance initialized (stop 90 ms).
 fn start_grid_case(fmu: &Fmu, k: usize) {
-    let (_, pos) = grid_case(k);
-    let vr = [vr_of("initial_x"), vr_of("initial_y"), vr_of("initial_z")];
-    assert_eq!(fmu.set_real(&vr, &pos), OK);
+    if fmu.model.kind == ModelKind::Flight {
+        let (_, pos) = grid_case(k);
+        let vr = [vr_of("initial_x"), vr_of("initial_y"), vr_of("initial_z")];
+        assert_eq!(fmu.set_real(&vr, &pos), OK);
+    }
     fmu.init(0.0, Some(0.09));
 }
 
 /// Step n of grid case k's run, its outputs appended to `out` after every 10th step.
 fn grid_step(fmu: &Fmu, k: usize, n: usize, out: &mut Vec<u64>) {
+    if fmu.model.kind == ModelKind::Loads {
+        let vr: Vec<u32> = quadblast::model::loads::INPUT_NAMES.iter().map(|n| fmu.vr(n)).collect();
+        assert_eq!(fmu.set_real(&vr, &grid_pose_inputs(k, n as f64 * GRID_H)), OK);
+    }
     assert_eq!(fmu.step(n as f64 * GRID_H, GRID_H), OK, "case {k} step {n}: {:?}", fmu.host.entries().last());
     if n % 10 == 9 {
         out.extend(fmu.output_bits());

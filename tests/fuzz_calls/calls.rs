@@ -112,7 +112,8 @@ impl Fuzzer {
             }
             "fmi2Reset" => {
                 self.check(i, func, s, OK, None);
-                *self.sh(i) = Shadow::start_values();
+                let model = self.model;
+                *self.sh(i) = Shadow::start_values(model);
             }
             _ => unreachable!(),
         }
@@ -203,7 +204,7 @@ impl Fuzzer {
 
     /// Expected value of a Real variable in the shadow (None: an output or calculated).
     pub(super) fn expected_real(sh: &Shadow, vr: u32) -> Option<f64> {
-        let v = variables::by_value_reference(vr).unwrap();
+        let v = sh.model.by_value_reference(vr).unwrap();
         match v.access {
             Access::Input { index, .. } => Some(sh.inputs[index]),
             Access::Real { .. } => Some(*sh.reals.get(&vr).unwrap_or(&match v.start() {
@@ -299,7 +300,7 @@ impl Fuzzer {
                             }
                         }
                         None => {
-                            let v = variables::by_value_reference(r).unwrap();
+                            let v = sh.model.by_value_reference(r).unwrap();
                             let must_be_finite = !sh.extreme && matches!(sh.st, St::StepComplete | St::Terminated);
                             if must_be_finite && !got.is_finite() {
                                 self.fail(&format!("fmi2GetReal {} ({r}) = {got} in state {:?}", v.name, sh.st));
@@ -308,7 +309,7 @@ impl Fuzzer {
                     }
                 }
                 1 => {
-                    let want = *sh.ints.get(&r).unwrap_or(&match variables::by_value_reference(r).unwrap().start() {
+                    let want = *sh.ints.get(&r).unwrap_or(&match sh.model.by_value_reference(r).unwrap().start() {
                         Some(Start::Enumeration(x)) => x,
                         _ => unreachable!(),
                     });
@@ -317,7 +318,7 @@ impl Fuzzer {
                     }
                 }
                 _ => {
-                    let want = *sh.bools.get(&r).unwrap_or(&match variables::by_value_reference(r).unwrap().start() {
+                    let want = *sh.bools.get(&r).unwrap_or(&match sh.model.by_value_reference(r).unwrap().start() {
                         Some(Start::Boolean(x)) => x,
                         _ => unreachable!(),
                     });
@@ -342,22 +343,27 @@ impl Fuzzer {
         let n = if variant == 0 { 0 } else { 1 + self.rng.below(6) };
         match kind {
             0 => {
-                // Inputs at finite values (negative and huge ones too: they are clamped).
+                // Inputs at finite values (QuadBlast: negative and huge thrusts too, they
+                // are clamped; the loads alone: a pose, sometimes out of range or with a
+                // vanishing quaternion, refused at fmi2DoStep).
                 for _ in 0..n {
-                    vr.push(self.rng.pick(&self.vars.inputs));
-                    reals.push(if self.rng.chance(0.8) { 4.905 * (0.5 + self.rng.unit()) } else { self.rng.pick(&[-5.0, 1e300, 0.0, 150.0]) });
+                    let r = self.rng.pick(&self.vars.inputs);
+                    vr.push(r);
+                    let x = self.input_value(r);
+                    reals.push(x);
                 }
+                let (safe, bad) = (self.of_model(SAFE_REALS), self.of_model(BAD_REALS));
                 if n > 0 {
                     let k = self.rng.below(n);
                     match variant {
                         1 | 2 => {
-                            let (name, values) = self.rng.pick(SAFE_REALS);
-                            vr[k] = vr_of(name);
+                            let (name, values) = self.rng.pick(&safe);
+                            vr[k] = vr_in(self.model, name);
                             reals[k] = self.rng.pick(values);
                         }
                         3 => {
-                            let (name, values) = self.rng.pick(BAD_REALS);
-                            vr[k] = vr_of(name);
+                            let (name, values) = self.rng.pick(&bad);
+                            vr[k] = vr_in(self.model, name);
                             reals[k] = self.rng.pick(values);
                         }
                         4 => reals[k] = self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
@@ -384,7 +390,7 @@ impl Fuzzer {
                     vr.push(r);
                     // Spherical waves are costly: keep the geometry planar mostly.
                     let mut v = self.rng.pick(&items);
-                    if r == vr_of("wave_geometry") && self.rng.chance(0.8) {
+                    if r == vr_in(self.model, "wave_geometry") && self.rng.chance(0.8) {
                         v = 1;
                     }
                     ints.push(v);
@@ -418,7 +424,7 @@ impl Fuzzer {
         } else if null_val {
             (ERROR, Some("value is NULL".to_string()))
         } else {
-            match predict_set(kind, &vr, &reals, &ints, st) {
+            match predict_set(self.model, kind, &vr, &reals, &ints, st) {
                 Ok(()) => (OK, None),
                 Err(n) => (ERROR, Some(n)),
             }
@@ -444,7 +450,7 @@ impl Fuzzer {
         // All of them applied.
         let sh = self.sh(i);
         for (k, &r) in vr.iter().enumerate() {
-            let v = variables::by_value_reference(r).unwrap();
+            let v = sh.model.by_value_reference(r).unwrap();
             match (kind, v.access) {
                 (0, Access::Input { index, .. }) => sh.inputs[index] = reals[k],
                 (0, Access::Real { .. }) => {
@@ -464,6 +470,30 @@ impl Fuzzer {
             }
         }
         sh.bad_params = if !shadow_params_valid(sh) { Some(true) } else { shadow_geometry_clear(sh).map(|clear| !clear) };
+    }
+
+    /// The parameters of `list` that the fuzzed model has.
+    pub(super) fn of_model(&self, list: &'static [(&'static str, &'static [f64])]) -> Vec<(&'static str, &'static [f64])> {
+        list.iter().copied().filter(|(name, _)| self.model.by_name(name).is_some()).collect()
+    }
+
+    /// A value for the input `vr`: a thrust, or a component of the pose.
+    pub(super) fn input_value(&mut self, vr: u32) -> f64 {
+        let Some(Access::Input { index, start }) = self.model.by_value_reference(vr).map(|v| v.access) else { unreachable!() };
+        if self.model.kind == ModelKind::Flight {
+            return if self.rng.chance(0.8) { 4.905 * (0.5 + self.rng.unit()) } else { self.rng.pick(&[-5.0, 1e300, 0.0, 150.0]) };
+        }
+        if self.rng.chance(0.06) {
+            // Beyond the pose's range, a vanishing component, the vehicle on the charge.
+            return self.rng.pick(&[2e7, -1e300, 3e4, 0.0, 1e-8, -0.05]);
+        }
+        let u = 2.0 * self.rng.unit() - 1.0;
+        match index {
+            0..=2 => start + u,
+            3..=5 => 15.0 * u,
+            6..=9 => u,
+            _ => 30.0 * u,
+        }
     }
 
     pub(super) fn strings(&mut self, i: usize) {
@@ -547,7 +577,13 @@ impl Fuzzer {
                     expect_time = stop;
                 }
             }
-            ((to - time) / sh.finest > quadblast::model::sim::MAX_STEPS_PER_ADVANCE as f64).then_some("internal steps")
+            if (to - time) / sh.finest > quadblast::model::sim::MAX_STEPS_PER_ADVANCE as f64 {
+                Some("internal steps")
+            } else if sh.model.kind == ModelKind::Loads && to - time > quadblast::model::loads::MAX_STEP {
+                Some("split it")
+            } else {
+                pose_refusal(&sh)
+            }
         };
         if let Some(n) = refusal {
             self.check(i, func, s, ERROR, Some(n));

@@ -71,6 +71,8 @@ pub(crate) const SIM_STATE_NAMES: [&str; 5] = ["instantiated", "initializationMo
 
 #[derive(Debug, Clone)]
 pub(crate) struct Shadow {
+    /// The model of the instance.
+    pub(crate) model: &'static ModelTable,
     pub(crate) st: St,
     pub(crate) start: f64,
     pub(crate) stop: Option<f64>,
@@ -79,12 +81,13 @@ pub(crate) struct Shadow {
     /// An invalid parameter value is set: fmi2ExitInitializationMode must fail
     /// (`None`: it may, a motor sphere may touch the charge).
     pub(crate) bad_params: Option<bool>,
-    pub(crate) inputs: [f64; 4],
+    pub(crate) inputs: Vec<f64>,
     /// Values set since the start values (by value reference).
     pub(crate) reals: BTreeMap<u32, f64>,
     pub(crate) ints: BTreeMap<u32, i32>,
     pub(crate) bools: BTreeMap<u32, bool>,
-    /// The finest internal step the parameters allow (the step budget's unit).
+    /// The finest internal step the parameters allow (the step budget's unit; none for
+    /// the loads alone).
     pub(crate) finest: f64,
     /// A parameter holds a valid but extreme value (1e300, tiny, ...): outputs may
     /// overflow and steps may fail; only the absence of crashes is asserted then.
@@ -92,23 +95,28 @@ pub(crate) struct Shadow {
 }
 
 impl Shadow {
-    pub(crate) fn start_values() -> Shadow {
+    pub(crate) fn start_values(model: &'static ModelTable) -> Shadow {
         Shadow {
+            model,
             st: St::Instantiated,
             start: 0.0,
             stop: None,
             time: 0.0,
             has_sim: false,
             bad_params: Some(false),
-            inputs: [quadblast::model::params::HOVER_THRUST; 4],
+            inputs: model.input_start(),
             reals: BTreeMap::new(),
             ints: BTreeMap::new(),
             bools: BTreeMap::new(),
-            finest: 1e-3,
+            finest: if model.kind == ModelKind::Flight { 1e-3 } else { f64::INFINITY },
             extreme: false,
         }
     }
     pub(crate) fn update_finest(&mut self) {
+        if self.model.kind == ModelKind::Loads {
+            return; // no internal steps: no budget
+        }
+        let vr_of = |n: &str| vr_in(self.model, n);
         let p = Parameters::default();
         let solver_fixed = self.ints.get(&vr_of("solver")) == Some(&2);
         self.finest = if solver_fixed {
@@ -156,18 +164,20 @@ pub(crate) struct Vars {
     pub(crate) unknown: Vec<u32>,
 }
 
-pub(crate) fn vars() -> Vars {
-    let of = |c: Causality, k: Kind| VARIABLES.iter().filter(|v| v.causality == c && v.kind() == k).map(|v| v.vr).collect::<Vec<_>>();
-    let all: Vec<u32> = VARIABLES.iter().map(|v| v.vr).collect();
-    let mut unknown = vec![0, 5, 99, 137, 999, 1039, 1999, 2999, 3001, 3999, 4999, 999_999, u32::MAX, u32::MAX - 1, 1 << 31];
+pub(crate) fn vars(model: &'static ModelTable) -> Vars {
+    let variables = model.variables;
+    let of = |c: Causality, k: Kind| variables.iter().filter(|v| v.causality == c && v.kind() == k).map(|v| v.vr).collect::<Vec<_>>();
+    let all: Vec<u32> = variables.iter().map(|v| v.vr).collect();
+    // (Numbers of the other model among them: they are unknown to this one.)
+    let mut unknown = vec![0, 1, 5, 18, 99, 100, 137, 155, 999, 1024, 1040, 1041, 1999, 2000, 2999, 3001, 3999, 4003, 4999, 999_999, u32::MAX, u32::MAX - 1, 1 << 31];
     unknown.retain(|r| !all.contains(r));
     Vars {
-        reals: VARIABLES.iter().filter(|v| v.kind() == Kind::Real).map(|v| v.vr).collect(),
+        reals: variables.iter().filter(|v| v.kind() == Kind::Real).map(|v| v.vr).collect(),
         real_params: of(Causality::Parameter, Kind::Real),
         outputs: of(Causality::Output, Kind::Real),
         calculated: of(Causality::CalculatedParameter, Kind::Real),
         inputs: of(Causality::Input, Kind::Real),
-        enums: VARIABLES
+        enums: variables
             .iter()
             .filter(|v| v.kind() == Kind::Enumeration)
             .map(|v| {
@@ -199,6 +209,7 @@ pub(crate) const SAFE_REALS: &[(&str, &[f64])] = &[
     ("solver_tolerance", &[1e-10, 1e-8, 1e-6]),
     ("solver_step", &[1e-5, 1e-4]),
     ("body_mass", &[1.0, 0.5, 3.0]),
+    ("quadrature_tolerance", &[1e-10, 1e-8, 1e-12]),
 ];
 
 /// Values no parameter of its kind accepts (name, values): refused at fmi2ExitInitializationMode.
@@ -217,6 +228,7 @@ pub(crate) const BAD_REALS: &[(&str, &[f64])] = &[
     ("solver_max_step", &[0.0, -1.0, 1e-9, f64::INFINITY]),
     ("initial_z", &[f64::NAN, f64::INFINITY]),
     ("detonation_time", &[f64::NAN, f64::NEG_INFINITY]),
+    ("quadrature_tolerance", &[0.0, 1.0, 1e-20, f64::NAN]),
 ];
 
 pub(crate) const NASTY: &[f64] = &[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, -1e300, 1e300, f64::MIN_POSITIVE, -5.0];
@@ -224,9 +236,9 @@ pub(crate) const NASTY: &[f64] = &[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -
 /// The first refusal of an fmi2Set* call with these references and values, as SPEC 8.4
 /// orders the checks: each reference in turn must be known in the function's space,
 /// settable in the state, and (inputs, enumerations) carry an acceptable value.
-pub(crate) fn predict_set(kind: usize, vr: &[u32], reals: &[f64], ints: &[i32], st: St) -> Result<(), String> {
+pub(crate) fn predict_set(model: &ModelTable, kind: usize, vr: &[u32], reals: &[f64], ints: &[i32], st: St) -> Result<(), String> {
     for (k, &r) in vr.iter().enumerate() {
-        let Some(v) = variables::by_value_reference(r) else {
+        let Some(v) = model.by_value_reference(r) else {
             return Err(format!("unknown value reference {r}"));
         };
         let space = [Kind::Real, Kind::Enumeration, Kind::Boolean][kind];
@@ -254,7 +266,7 @@ pub(crate) fn predict_set(kind: usize, vr: &[u32], reals: &[f64], ints: &[i32], 
 /// written out independently of the model's table, for the values the fuzzer sets.)
 pub(crate) fn shadow_params_valid(sh: &Shadow) -> bool {
     for (&r, &x) in &sh.reals {
-        let name = variables::by_value_reference(r).unwrap().name;
+        let name = sh.model.by_value_reference(r).unwrap().name;
         let ok = x.is_finite()
             && match name {
                 "charge_mass" => x > 0.0 && x <= 1e7,
@@ -263,7 +275,7 @@ pub(crate) fn shadow_params_valid(sh: &Shadow) -> bool {
                 "arm_length" | "constant_peak_overpressure" | "front_speed_coefficient" | "body_drag_coefficient"
                 | "motor_drag_coefficient" | "air_density" | "gravity" | "max_thrust" => x >= 0.0,
                 "front_speed_exponent" => x < 0.0,
-                "solver_tolerance" => (1e-14..=1e-3).contains(&x),
+                "solver_tolerance" | "quadrature_tolerance" => (1e-14..=1e-3).contains(&x),
                 "solver_step" => (1e-8..=1e-2).contains(&x),
                 "solver_max_step" => x >= 1e-8,
                 _ => true,
@@ -279,8 +291,11 @@ pub(crate) fn shadow_params_valid(sh: &Shadow) -> bool {
 /// sphere surely does; `None`: a motor may (it depends on the attitude). Nasty values
 /// on the geometry get here.
 pub(crate) fn shadow_geometry_clear(sh: &Shadow) -> Option<bool> {
+    if sh.model.kind == ModelKind::Loads {
+        return Some(true); // the pose is checked at each fmi2DoStep
+    }
     let p = Parameters::default();
-    let get = |n: &str, d: f64| *sh.reals.get(&vr_of(n)).unwrap_or(&d);
+    let get = |n: &str, d: f64| *sh.reals.get(&vr_in(sh.model, n)).unwrap_or(&d);
     let rel = [
         get("initial_x", p.initial_x) - get("blast_x", p.blast_x),
         get("initial_y", p.initial_y) - get("blast_y", p.blast_y),
@@ -294,4 +309,21 @@ pub(crate) fn shadow_geometry_clear(sh: &Shadow) -> Option<bool> {
     // A motor centre lies at rb + arm from G: its distance to the charge is at least
     // |d - (rb + arm)|.
     ((d - (rb + arm)).abs() > rm * (1.0 + 1e-9) + 1e-12).then_some(true)
+}
+
+/// Would fmi2DoStep of the loads alone refuse the shadow's pose (SPEC 12: a quaternion of
+/// norm below 1e-6; beyond the range of a position, a velocity or a rate)? The needle of
+/// its message. (Written out independently of the model's checks.)
+pub(crate) fn pose_refusal(sh: &Shadow) -> Option<&'static str> {
+    if sh.model.kind != ModelKind::Loads {
+        return None;
+    }
+    let u = &sh.inputs;
+    let big = u[6..10].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let norm = if big > 0.0 { big * u[6..10].iter().map(|v| (v / big).powi(2)).sum::<f64>().sqrt() } else { 0.0 };
+    if u[..3].iter().any(|v| v.abs() > 1e7) || u[3..6].iter().any(|v| v.abs() > 1e4) || u[10..13].iter().any(|v| v.abs() > 1e4) {
+        // (The range is checked before the quaternion.)
+        return Some("out of range");
+    }
+    (norm < 1e-6).then_some("qw, qx, qy, qz")
 }

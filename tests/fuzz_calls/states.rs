@@ -237,7 +237,7 @@ impl Fuzzer {
         }
         if s != OK {
             // Bytes this FMU wrote and now refuses: say why (the instance may have no logger).
-            let why = quadblast::fmu::instance::decode_state(&data, &variables::QUADBLAST).err();
+            let why = quadblast::fmu::instance::decode_state(&data, self.model).err();
             let sh = &self.bytes[pick.unwrap()].shadow;
             self.fail(&format!("{func}: its own serialized state refused: {why:?} (saved in {:?}, extreme parameters {})", sh.st, sh.extreme));
         }

@@ -15,7 +15,7 @@ use std::time::Instant;
 
 /// Lines for the xtask usage text.
 pub const USAGE: &str = "  fuzz    [--calls N] [--seed S] [--lib PATH]: call-sequence fuzzer over the 34 FMI functions
-          (default 1000000 calls); --libfuzzer SECONDS [--target deserialize|parameters]
+          (default 1000000 calls into each model); --libfuzzer SECONDS [--target deserialize|parameters]
           [--debug-assertions]: the cargo-fuzz targets (nightly; installs cargo-fuzz into
           target/tools if missing)
   leaks   [--cycles N] [--lib PATH]: N instantiate..free cycles under valgrind memcheck
@@ -76,10 +76,11 @@ pub fn fuzz(project: &Project, args: &[String]) -> Result<(), Failure> {
     call_fuzzer(project, calls, seed, lib.as_deref())
 }
 
-/// The call-sequence fuzzer (tests/fuzz_calls.rs) with `calls` calls.
+/// The call-sequence fuzzer (tests/fuzz_calls.rs) with `calls` calls into each model
+/// the binary serves (the test names of both start with the filter).
 fn call_fuzzer(project: &Project, calls: u64, seed: Option<u64>, lib: Option<&Path>) -> Result<(), Failure> {
     let mut cmd = project.cargo();
-    cmd.args(["test", "--release", "--test", "fuzz_calls", "--", "--exact", "fuzzed_call_sequences", "--nocapture"])
+    cmd.args(["test", "--release", "--test", "fuzz_calls", "--", "fuzzed_call_sequences", "--nocapture", "--test-threads", "1"])
         .env("QUADBLAST_FUZZ_CALLS", calls.to_string());
     if let Some(seed) = seed {
         cmd.env("QUADBLAST_FUZZ_SEED", seed.to_string());
@@ -268,8 +269,9 @@ fn fmu_binary(project: &Project, fmu: &Path) -> Result<PathBuf, Failure> {
 }
 
 /// The bounded checks `cargo xtask test` runs after the Python suite, on the packaged
-/// FMU's binary: 1e5 fuzzed calls, 8 threads over the 36-case grid and the two-process
-/// determinism check, and 1000 leak cycles under valgrind.
+/// FMU's binary (which serves both models): 1e5 fuzzed calls into each model, 8 threads
+/// over the 36-case grid and the two-process determinism check, and 1000 leak cycles
+/// under valgrind, each model in turn.
 pub fn ci_stage(project: &Project, fmu: &Path) -> Result<(), Failure> {
     libclang::ensure(project)?;
     let lib = fmu_binary(project, fmu)?;

@@ -6,9 +6,10 @@
 //! are smooth. Each piece is integrated by the 15-point Kronrod rule with the embedded
 //! 7-point Gauss rule as error estimate, and the panel with the largest error relative
 //! to its allowance is halved until, for every load, the estimated error of the step's
-//! integral is at most `tolerance` times the integral of that load's magnitude (plus a
-//! round-off floor for the moments, which cancel to round-off where the charge lies on
-//! a symmetry axis of the vehicle).
+//! integral is at most `tolerance` times the integral of that load's magnitude, or a
+//! round-off floor of 64 ulps of the step's largest load (forces and moments cancel to
+//! round-off by symmetry: the moments where the charge lies on a symmetry axis of the
+//! vehicle, the rotors' drag forces when it spins in still air).
 //!
 //! The maxima of |blast force| and |blast moment| are read from the same nodes (every
 //! panel resolves its loads to the tolerance, so its nodes bracket every maximum that
@@ -34,7 +35,8 @@ const DRAG_MOMENT: usize = 3;
 /// this except in degenerate steps (a host step of seconds over many pulses), whose
 /// shortfall is reported.
 pub(super) const MAX_PANELS: usize = 2000;
-/// The moments' round-off floor, times the force's integral and the largest arm.
+/// The round-off floor: this times the step's largest load (the forces' integrals and
+/// the moments' divided by the largest arm; a moment's floor times that arm).
 const ROUND_OFF: f64 = 64.0 * f64::EPSILON;
 /// Width of the first panels of a piece: a tenth of the shortest time scale of the
 /// loads after a front (a positive phase lasts 2-10 ms at the standoffs of interest,
@@ -185,12 +187,17 @@ pub fn integrate_step(model: &Model, pose: &Pose, t0: f64, t1: f64, cuts: &[f64]
                 l1[g] += p.l1[g];
             }
         }
+        if !err.iter().chain(&l1).all(|v| v.is_finite()) {
+            // Loads that are not finite (a scenario beyond the fits' reach): no refinement
+            // helps; the run reports them.
+            break (f64::INFINITY, l1);
+        }
+        let largest = l1[BLAST_FORCE] + l1[DRAG_FORCE] + (l1[BLAST_MOMENT] + l1[DRAG_MOMENT]) / arm;
         let mut allowance = [0.0; GROUPS];
         for g in 0..GROUPS {
-            allowance[g] = (tolerance * l1[g]).max(ROUND_OFF * l1[g]);
+            let floor = ROUND_OFF * largest * if g == BLAST_MOMENT || g == DRAG_MOMENT { arm } else { 1.0 };
+            allowance[g] = (tolerance * l1[g]).max(floor);
         }
-        allowance[BLAST_MOMENT] = allowance[BLAST_MOMENT].max(ROUND_OFF * arm * l1[BLAST_FORCE]);
-        allowance[DRAG_MOMENT] = allowance[DRAG_MOMENT].max(ROUND_OFF * arm * l1[DRAG_FORCE]);
         let ratio = |e: &[f64; GROUPS]| (0..GROUPS).map(|g| if e[g] > 0.0 { e[g] / allowance[g] } else { 0.0 }).fold(0.0, f64::max);
         let total = ratio(&err);
         if total <= 1.0 || panels.len() >= MAX_PANELS {

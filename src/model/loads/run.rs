@@ -228,7 +228,7 @@ impl LoadsRun {
         if let Some(d) = self.model.sphere_distances(&y1) {
             self.validity.check_spheres(&self.params, &self.model, &mode, &d, t1);
         }
-        if step.error_ratio > 1.0 && !self.shortfall_warned {
+        if step.error_ratio > 1.0 && step.error_ratio.is_finite() && !self.shortfall_warned {
             self.shortfall_warned = true;
             self.validity.note(format!(
                 "the means of the step [{t0}, {t1}] s have an estimated error {:.3} times what quadrature_tolerance = {} allows: the step holds more pulses and kinks than {} panels resolve; shorter communication steps meet the tolerance",

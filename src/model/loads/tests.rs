@@ -274,3 +274,23 @@ fn a_long_step_sees_the_whole_tail() {
     let e = LoadsRun::new(&p, 0.0, None).unwrap().advance(&pose, 100.5).unwrap_err();
     assert!(e.to_string().contains("split it"), "{e}");
 }
+
+
+#[test]
+fn cancelling_and_unusable_loads_end_the_refinement() {
+    // Spinning in still air (long after the blast) the rotors' drag forces cancel to
+    // round-off: the round-off floor of the drag moment's scale meets them at once. A
+    // charge 1e300 m away gives no usable arrival time: the step fails at once.
+    let p = Parameters::default();
+    let spinning = Pose::from_inputs(&[0.0, 2.5, -4.33, 0.0, 0.0, 0.0, 0.9, 0.0, 0.0, 0.44, 0.0, 0.0, -29.7]).unwrap();
+    let model = Model::new(&p);
+    let step = integrate_step(&model, &spinning, 1000.0, 1000.0001, &[], 1e-10, (0.0, 0.0));
+    assert!(step.error_ratio <= 1.0 && step.evaluations <= 30, "{step:?}");
+    assert!(step.integral[11].abs() > 1e-12, "the drag moment about z: {:?}", step.integral);
+    let far = Parameters { blast_x: -1e300, blast_model: BlastModel::Constant, wind_model: WindModel::Dewey, ..Parameters::default() };
+    let mut run = LoadsRun::new(&far, 0.0, None).unwrap();
+    let started = std::time::Instant::now();
+    let e = run.advance(&spinning, 1e-4).unwrap_err();
+    assert!(matches!(e, crate::model::ModelError::NonFinite { .. }), "{e}");
+    assert!(started.elapsed().as_secs_f64() < 5.0, "{:?}", started.elapsed());
+}
