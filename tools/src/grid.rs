@@ -1,7 +1,8 @@
 //! The communication grid of a co-simulation run, and the outputs by name.
 
+use quadblast::model::loads::LoadsOutputs;
 use quadblast::model::Outputs;
-use quadblast::variables::{Access, VARIABLES};
+use quadblast::variables::{Access, LOADS, VARIABLES};
 
 /// Python's `math.isclose(a, b)` with its defaults (rel_tol 1e-9, abs_tol 0).
 fn isclose(a: f64, b: f64) -> bool {
@@ -46,6 +47,23 @@ pub fn output_names() -> Vec<&'static str> {
     output_values(&Outputs::default()).into_iter().map(|p| p.0).collect()
 }
 
+/// Every output of QuadBlastLoads by name, in its table's order.
+pub fn loads_output_values(o: &LoadsOutputs) -> Vec<(&'static str, f64)> {
+    LOADS
+        .variables
+        .iter()
+        .filter_map(|v| match v.access {
+            Access::LoadsOutput(get) => Some((v.name, get(o))),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The names of QuadBlastLoads' outputs, in its table's order.
+pub fn loads_output_names() -> Vec<&'static str> {
+    loads_output_values(&LoadsOutputs::default()).into_iter().map(|p| p.0).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -74,5 +92,10 @@ mod tests {
         names.sort();
         names.dedup();
         assert_eq!(names.len(), 37);
+        let mut loads = loads_output_names();
+        assert_eq!(loads.len(), 39);
+        loads.sort();
+        loads.dedup();
+        assert_eq!(loads.len(), 39);
     }
 }

@@ -1,25 +1,35 @@
 //! What the C harness of the platform check (`tests/wine/harness.c`) needs: the FMU's
 //! identity, the outputs' value references, the default experiment's grid, and the
-//! terminal state of the model crate run directly on that grid, which both the
-//! linux64 and the win64 binary must reproduce.
+//! terminal state of the model crate run directly on that grid (inputs at their start
+//! values), which both the linux64 and the win64 binary must reproduce. For either
+//! model.
 
-use crate::grid::{fmpy_grid, output_values};
-use quadblast::variables::{self, DEFAULT_START_TIME as START, DEFAULT_STEP_SIZE as STEP, DEFAULT_STOP_TIME as STOP};
+use crate::grid::{fmpy_grid, loads_output_values, output_values};
+use quadblast::variables::{ModelKind, ModelTable, DEFAULT_START_TIME as START, DEFAULT_STEP_SIZE as STEP, DEFAULT_STOP_TIME as STOP};
 use serde_json::{json, Map, Value};
 
-pub fn harness_spec() -> crate::Result<Value> {
+pub fn harness_spec(model: &ModelTable) -> crate::Result<Value> {
     let steps = fmpy_grid(START, STOP, STEP);
-    let (time, outputs) = crate::reference::run_default(&steps)?;
+    let (time, named) = match model.kind {
+        ModelKind::Flight => {
+            let (t, o) = crate::reference::run_default(&steps)?;
+            (t, output_values(&o))
+        }
+        ModelKind::Loads => {
+            let (t, o) = crate::reference::run_loads(&steps)?;
+            (t, loads_output_values(&o))
+        }
+    };
     let mut values = Map::new();
     let mut vrs = Vec::new();
-    for (name, value) in output_values(&outputs) {
-        let var = variables::by_name(name).ok_or_else(|| format!("output {name} is not in the variable table"))?;
+    for (name, value) in named {
+        let var = model.by_name(name).ok_or_else(|| format!("output {name} is not in the variable table"))?;
         vrs.push(json!([name, var.vr]));
         values.insert(name.to_string(), json!(value));
     }
     Ok(json!({
-        "model_identifier": variables::MODEL_NAME,
-        "guid": variables::guid_str(),
+        "model_identifier": model.name,
+        "guid": model.guid_str(),
         "start": START,
         "stop": STOP,
         "interval": STEP,

@@ -6,8 +6,9 @@
 //! `simulate_fmu` uses for a given `output_interval`, and in one step.
 
 use crate::grid::{fmpy_grid, output_values};
+use quadblast::model::loads::{LoadsOutputs, LoadsRun, Pose};
 use quadblast::model::{Outputs, Parameters, Simulation};
-use quadblast::variables::{DEFAULT_START_TIME as START, DEFAULT_STOP_TIME as STOP, INPUT_START};
+use quadblast::variables::{DEFAULT_START_TIME as START, DEFAULT_STOP_TIME as STOP, INPUT_START, LOADS_INPUT_START};
 use serde_json::{json, Map, Value};
 
 /// The default experiment run on `steps`: the end time and the outputs there.
@@ -18,6 +19,17 @@ pub fn run_default(steps: &[(f64, f64)]) -> crate::Result<(f64, Outputs)> {
         sim.advance(h).map_err(|e| format!("reference run: advance({h}) at t = {t} failed: {e}"))?;
     }
     Ok((sim.time(), sim.outputs()))
+}
+
+/// QuadBlastLoads run directly on `steps` with its inputs at their start values (the
+/// vehicle at rest at the default position): the end time and the outputs there.
+pub fn run_loads(steps: &[(f64, f64)]) -> crate::Result<(f64, LoadsOutputs)> {
+    let pose = Pose::from_inputs(&LOADS_INPUT_START).map_err(|e| format!("the loads' start pose: {e}"))?;
+    let mut run = LoadsRun::new(&Parameters::default(), START, Some(&pose)).map_err(|e| format!("the loads' run: {e}"))?;
+    for &(t, h) in steps {
+        run.advance(&pose, h).map_err(|e| format!("the loads' run: advance({h}) at t = {t} failed: {e}"))?;
+    }
+    Ok((run.time(), run.outputs()))
 }
 
 fn record(time: f64, outputs: &Outputs, steps: usize) -> Value {

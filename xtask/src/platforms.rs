@@ -91,7 +91,8 @@ pub fn merge(_project: &Project, args: &[String]) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The checks `cargo xtask test` runs on the built FMU's platform binaries.
+/// The checks `cargo xtask test` runs on a built FMU's platform binaries (QuadBlast.fmu
+/// and QuadBlastLoads.fmu carry the same ones; each is checked as its host sees it).
 pub fn ci_stage(project: &Project, fmu: &Path) -> Result<(), Failure> {
     let contents = read_fmu(fmu)?;
     let binary = |p: Platform| {
@@ -104,12 +105,13 @@ pub fn ci_stage(project: &Project, fmu: &Path) -> Result<(), Failure> {
     };
     let so = binary(Platform::Linux64)?;
     let dll = binary(Platform::Win64)?;
-    let work = project.target.join("platforms");
+    let identifier = fmu.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let work = project.target.join("platforms").join(&identifier);
     let unpacked = work.join("unpacked");
     let _ = std::fs::remove_dir_all(&unpacked);
     unpack(&contents, &unpacked)?;
-    let so_path = unpacked.join("binaries/linux64/QuadBlast.so");
-    let dll_path = unpacked.join("binaries/win64/QuadBlast.dll");
+    let so_path = unpacked.join(format!("binaries/linux64/{identifier}.so"));
+    let dll_path = unpacked.join(format!("binaries/win64/{identifier}.dll"));
 
     let t = Instant::now();
     check_dll(&dll_path)?;
@@ -118,7 +120,7 @@ pub fn ci_stage(project: &Project, fmu: &Path) -> Result<(), Failure> {
     println!("sizes: linux64 {} B ({}), win64 {} B ({})", so.len(), util::size_text(so.len() as u64), dll.len(), util::size_text(dll.len() as u64));
 
     let t = Instant::now();
-    harness::compare(project, &unpacked, &work)?;
+    harness::compare(project, &identifier, &unpacked, &work)?;
     println!("harness runs (linux, wine, model crate): {:.1} s", t.elapsed().as_secs_f64());
 
     let t = Instant::now();
@@ -161,36 +163,38 @@ fn expect_fmi_exports(what: &str, exports: &[String]) -> Result<(), Failure> {
 
 /// win64: imports only Windows system DLLs, exports exactly the FMI functions.
 fn check_dll(path: &Path) -> Result<(), Failure> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let text = report(MINGW_OBJDUMP, &["-p"], path)?;
     let imports = checks::pe_imports(&text);
-    println!("win64 QuadBlast.dll imports: {}", imports.join(", "));
+    println!("win64 {name} imports: {}", imports.join(", "));
     let bad = checks::non_system_dlls(&imports);
     if !bad.is_empty() {
         return Err(Failure::new(format!(
-            "QuadBlast.dll imports {} which Windows does not ship (allowed: {})",
+            "{name} imports {} which Windows does not ship (allowed: {})",
             bad.join(", "),
             checks::WINDOWS_SYSTEM_DLLS.join(", ")
         )));
     }
-    expect_fmi_exports("win64 QuadBlast.dll", &checks::pe_exports(&text))
+    expect_fmi_exports(&format!("win64 {name}"), &checks::pe_exports(&text))
 }
 
 /// linux64: no glibc symbol version above 2.17, exports exactly the FMI functions.
 fn check_so(path: &Path) -> Result<(), Failure> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let text = report("objdump", &["-p"], path)?;
-    println!("linux64 QuadBlast.so needs: {}", checks::elf_needed(&text).join(", "));
+    println!("linux64 {name} needs: {}", checks::elf_needed(&text).join(", "));
     let highest = checks::highest_glibc(&text)
-        .ok_or_else(|| Failure::new("QuadBlast.so has no GLIBC_ version references: is it a glibc build?"))?;
+        .ok_or_else(|| Failure::new(format!("{name} has no GLIBC_ version references: is it a glibc build?")))?;
     let v = checks::glibc_version(&highest).unwrap_or_default();
     let (maj, min) = checks::GLIBC_FLOOR;
     if checks::compare_versions(&v, &[maj, min]).is_gt() {
         return Err(Failure::new(format!(
-            "QuadBlast.so needs {highest}, above glibc {maj}.{min} (RHEL 7, Ubuntu 14.04): build it with cargo-zigbuild (`cargo xtask fmu` without --host-only)"
+            "{name} needs {highest}, above glibc {maj}.{min} (RHEL 7, Ubuntu 14.04): build it with cargo-zigbuild (`cargo xtask fmu` without --host-only)"
         )));
     }
-    println!("linux64 QuadBlast.so: highest glibc symbol version {highest} (limit GLIBC_{maj}.{min})");
+    println!("linux64 {name}: highest glibc symbol version {highest} (limit GLIBC_{maj}.{min})");
     let symbols = report("objdump", &["-T"], path)?;
-    expect_fmi_exports("linux64 QuadBlast.so", &checks::elf_exports(&symbols))
+    expect_fmi_exports(&format!("linux64 {name}"), &checks::elf_exports(&symbols))
 }
 
 /// Splits the built FMU into a linux64-only and a win64-only one, merges them back

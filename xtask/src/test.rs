@@ -76,8 +76,10 @@ pub fn test(project: &Project) -> Result<(), Failure> {
     let fmus = fmu::build_fmus(project, false)?;
     let fmu = fmus.quadblast.clone();
     let reference = write_reference(project)?;
-    let fmu_arg = fmu.display().to_string();
-    tools::run_host(project, &["check", fmu_arg.as_str()])?;
+    for path in [&fmus.quadblast, &fmus.loads] {
+        let arg = path.display().to_string();
+        tools::run_host(project, &["check", arg.as_str()])?;
+    }
 
     stages.next("stage 3/7: cargo xtask venv");
     let python = venv::ensure_venv(project)?;
@@ -101,10 +103,12 @@ pub fn test(project: &Project) -> Result<(), Failure> {
     robustness::ci_stage(project, &fmu)?;
 
     stages.next("stage 6/7: platform binaries (win64, glibc 2.17)");
-    platforms::ci_stage(project, &fmu)?;
+    for path in [&fmus.quadblast, &fmus.loads] {
+        platforms::ci_stage(project, path)?;
+    }
 
-    stages.next("stage 7/7: user commands (sweep, crosscheck, example)");
-    users::ci_stage(project, &fmu, &python)?;
+    stages.next("stage 7/7: user commands (sweep, crosscheck, examples)");
+    users::ci_stage(project, &fmus, &python)?;
     stages.finish();
     println!("\nxtask test: all stages passed in {:.0} s", stages.start.elapsed().as_secs_f64());
     for (title, seconds) in &stages.times {

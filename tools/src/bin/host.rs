@@ -1,6 +1,6 @@
 //! `quadblast-host`: the packaged FMU in the Rust FMI importer. Run by `cargo xtask`.
 
-use quadblast_tools::host::{bench, check, sweep};
+use quadblast_tools::host::{bench, check, loads, model_identifier, sweep};
 use quadblast_tools::sweep::spec;
 use quadblast_tools::{read, write};
 use std::path::{Path, PathBuf};
@@ -10,7 +10,9 @@ const USAGE: &str = "\
 usage: quadblast-host <command> [arguments]
 
   check FMU                  the default experiment through the importer against the model crate
-  bench FMU OUT.json [RUNS]  µs per fmi2DoStep (median of RUNS runs, default 30)
+                             (QuadBlastLoads: on a moving pose set before every step)
+  bench FMU OUT.json [RUNS]  µs per fmi2DoStep (median of RUNS runs, default 30); for
+                             QuadBlastLoads µs per fmi2SetReal (the pose) + fmi2DoStep
   sweep FILE.json|paper|drag|blast-models FMU OUT_DIR [--threads N]
                              every case of a sweep through the FMU: OUT_DIR/<name>.csv and .json
 ";
@@ -19,7 +21,9 @@ fn run(args: &[String]) -> Result<(), String> {
     let arg = |i: usize| args.get(i).map(String::as_str).ok_or_else(|| format!("missing argument\n{USAGE}"));
     match arg(0)? {
         "check" => {
-            for line in check::importer_check(Path::new(arg(1)?))? {
+            let fmu = Path::new(arg(1)?);
+            let lines = if model_identifier(fmu)? == "QuadBlastLoads" { loads::loads_importer_check(fmu)? } else { check::importer_check(fmu)? };
+            for line in lines {
                 println!("{line}");
             }
         }
@@ -28,7 +32,8 @@ fn run(args: &[String]) -> Result<(), String> {
                 None => 30,
                 Some(r) => r.parse().map_err(|_| format!("RUNS must be a number, not {r}"))?,
             };
-            let doc = bench::importer_bench(Path::new(arg(1)?), runs)?;
+            let fmu = Path::new(arg(1)?);
+            let doc = if model_identifier(fmu)? == "QuadBlastLoads" { loads::loads_importer_bench(fmu, runs)? } else { bench::importer_bench(fmu, runs)? };
             let out = PathBuf::from(arg(2)?);
             write(&out, serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())? + "\n")?;
             println!("wrote {}", out.display());

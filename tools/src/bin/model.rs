@@ -17,7 +17,8 @@ usage: quadblast-model <command> [arguments]
                              documentation/index.html (QuadBlast: also extra/reference/*);
                              MODEL QuadBlast (default) or QuadBlastLoads
   reference OUT.json         the default experiment run by the model crate (fmpy's grids)
-  harness-spec OUT.json      the platform harness's outputs, grid and expected terminal state
+  harness-spec OUT.json [MODEL]
+                             the platform harness's outputs, grid and expected terminal state
   kb-points OUT.json         the Kingery-Bulmash fits on the grid the Python suite checks
   crosscheck ROOT FMU        FMI Cross-Check folders for two scenarios under ROOT (prints them)
   fuzz-seeds TARGET DIR      seed inputs of a libFuzzer target
@@ -41,6 +42,12 @@ pub fn sweep_file(arg: &str) -> Result<spec::Sweep, String> {
         "blast-models" => spec::parse("blast_models.json", spec::BLAST_MODELS_SWEEP),
         file => spec::parse(file, &read(Path::new(file))?),
     }
+}
+
+/// The model named `name` (QuadBlast without a name).
+fn model_named(name: Option<&String>) -> Result<&'static quadblast::variables::ModelTable, String> {
+    let name = name.map_or(quadblast::variables::MODEL_NAME, String::as_str);
+    quadblast::variables::MODELS.iter().copied().find(|m| m.name == name).ok_or_else(|| format!("no model {name} (QuadBlast, QuadBlastLoads)"))
 }
 
 /// The generated files that are committed: (path under the workspace root, text).
@@ -95,11 +102,8 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         "fmu-files" => {
             let dir = PathBuf::from(arg(1)?);
-            let name = args.get(2).map_or(quadblast::variables::MODEL_NAME, String::as_str);
-            let model = quadblast::variables::MODELS
-                .iter()
-                .find(|m| m.name == name)
-                .ok_or_else(|| format!("no model {name} (QuadBlast, QuadBlastLoads)"))?;
+            let model = model_named(args.get(2))?;
+            let name = model.name;
             write(&dir.join("modelDescription.xml"), model.model_description_xml)?;
             match model.kind {
                 quadblast::variables::ModelKind::Flight => {
@@ -124,7 +128,7 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         "harness-spec" => {
             let out = PathBuf::from(arg(1)?);
-            write(&out, pretty(&harness::harness_spec()?)?)?;
+            write(&out, pretty(&harness::harness_spec(model_named(args.get(2))?)?)?)?;
             println!("wrote {}", out.display());
         }
         "crosscheck" => {

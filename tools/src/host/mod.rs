@@ -1,6 +1,6 @@
-//! The packaged FMU in the Rust FMI importer (the `fmi` crate): the stage-2 check of
-//! `cargo xtask test` ([`check`]), the doStep benchmark ([`bench`]) and the sweep
-//! engine of `cargo xtask sweep` ([`sweep`]).
+//! The packaged FMUs in the Rust FMI importer (the `fmi` crate): the stage-2 check of
+//! `cargo xtask test` ([`check`], [`loads`]), the doStep benchmark ([`bench`],
+//! [`loads`]) and the sweep engine of `cargo xtask sweep` ([`sweep`]).
 //!
 //! The importer routes the FMU's log messages to the `log` crate with the instance
 //! name as target; [`messages`] collects them per instance, so that a refused case
@@ -8,6 +8,7 @@
 
 pub mod bench;
 pub mod check;
+pub mod loads;
 pub mod sweep;
 
 use fmi::fmi2::import::Fmi2Import;
@@ -18,6 +19,14 @@ use std::sync::{Mutex, OnceLock};
 /// Imports (unzips and loads) the FMU at `path`.
 pub fn import(path: &Path) -> crate::Result<Fmi2Import> {
     fmi::import::from_path::<Fmi2Import>(path).map_err(|e| format!("Rust importer: cannot import {}: {e}", path.display()))
+}
+
+/// The model identifier of the FMU at `path` (from its model description).
+pub fn model_identifier(path: &Path) -> crate::Result<String> {
+    use fmi::traits::FmiImport;
+    let import = import(path)?;
+    let md = import.model_description();
+    md.co_simulation.as_ref().map(|cs| cs.model_identifier.clone()).ok_or_else(|| format!("{} is no Co-Simulation FMU", path.display()))
 }
 
 /// The value references of `names`, from the model description of the FMU itself.

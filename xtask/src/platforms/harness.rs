@@ -52,14 +52,15 @@ fn max_difference(a: &[(String, f64)], b: &[(String, f64)], who: &str) -> Result
     Ok(worst)
 }
 
-pub fn compare(project: &Project, unpacked: &Path, work: &Path) -> Result<(), Failure> {
+/// The harness on the unpacked FMU of model `identifier` (its inputs at their start values).
+pub fn compare(project: &Project, identifier: &str, unpacked: &Path, work: &Path) -> Result<(), Failure> {
     let source = project.root.join("tests/wine/harness.c");
     let shim = project.root.join("tests/wine/bcryptprimitives.c");
     let dir = work.join("harness");
     util::create_dir(&dir)?;
     let spec_path = dir.join("spec.json");
     let spec_arg = spec_path.display().to_string();
-    tools::run_model(project, &["harness-spec", spec_arg.as_str()])?;
+    tools::run_model(project, &["harness-spec", spec_arg.as_str(), identifier])?;
     let spec = util::read_json(&spec_path)?;
     let text = |k: &str| spec[k].as_str().map(str::to_string).ok_or_else(|| Failure::new(format!("harness spec: no {k}")));
     let (identifier, guid) = (text("model_identifier")?, text("guid")?);
@@ -109,7 +110,7 @@ pub fn compare(project: &Project, unpacked: &Path, work: &Path) -> Result<(), Fa
             .args(&numbers)
             .args(&outputs)
             .current_dir(&dir)
-            .env("WINEPREFIX", work.join("wineprefix"))
+            .env("WINEPREFIX", work.parent().unwrap_or(work).join("wineprefix"))
             .env("WINEDEBUG", "-all")
             .env("WINEDLLOVERRIDES", "mscoree,mshtml="),
     )?;
@@ -127,8 +128,10 @@ pub fn compare(project: &Project, unpacked: &Path, work: &Path) -> Result<(), Fa
     let (d_wl, n_wl) = max_difference(&linux, &windows, "win64 .dll under wine vs linux64 .so")?;
     let get = |v: &[(String, f64)], n: &str| v.iter().find(|p| p.0 == n).map_or(f64::NAN, |p| p.1);
     println!("terminal state at t = {} after {} steps (linux64 / win64 under wine):", get(&linux, "time"), get(&linux, "steps"));
-    for name in ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r"] {
-        println!("  {name:>3} = {:>24.17e} / {:>24.17e}", get(&linux, name), get(&windows, name));
+    for name in ["x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "p", "q", "r", "mean_force_body_y", "mean_moment_body_x", "blast_impulse_y", "peak_blast_force"] {
+        if linux.iter().any(|p| p.0 == name) {
+            println!("  {name:>18} = {:>24.17e} / {:>24.17e}", get(&linux, name), get(&windows, name));
+        }
     }
     println!("linux64 vs model crate: largest scaled difference {d_lm:.2e} ({n_lm}); limit {TOLERANCE:e}");
     println!("win64 (wine) vs linux64: largest scaled difference {d_wl:.2e} ({n_wl}); limit {TOLERANCE:e}");
