@@ -19,17 +19,40 @@ fn xml_with_guid(guid: &str) -> String {
 const GUID_A: &str = "{aaaaaaaa-0000-0000-0000-000000000001}";
 const GUID_B: &str = "{bbbbbbbb-0000-0000-0000-000000000002}";
 
-fn sample() -> FmuArchive {
+/// One addition to an archive.
+enum Add {
+    Binary(Platform, &'static [u8]),
+    File(&'static str, &'static [u8]),
+}
+
+/// What [`sample`] adds, in its order.
+const SAMPLE: [Add; 5] = [
+    Add::Binary(Platform::Win64, b"MZ windows"),
+    Add::Binary(Platform::Linux64, b"\x7fELF linux"),
+    Add::File("documentation/index.html", b"<html></html>"),
+    Add::File("extra/ref.csv", b"t,x\n0,1\n"),
+    Add::File("sources/model.c", b"/* c */"),
+];
+
+/// An archive of the "Demo" description with GUID_A, made by these additions
+/// in this order (binaries with model identifier "Demo").
+fn archive_adding<'a>(additions: impl IntoIterator<Item = &'a Add>) -> FmuArchive {
     let mut fmu = FmuArchive::new(xml_with_guid(GUID_A));
-    fmu.add_binary(Platform::Win64, "Demo", b"MZ windows".to_vec())
-        .add_binary(Platform::Linux64, "Demo", b"\x7fELF linux".to_vec());
-    fmu.add_file("documentation/index.html", b"<html></html>".to_vec())
-        .unwrap()
-        .add_file("extra/ref.csv", b"t,x\n0,1\n".to_vec())
-        .unwrap()
-        .add_file("sources/model.c", b"/* c */".to_vec())
-        .unwrap();
+    for addition in additions {
+        match *addition {
+            Add::Binary(platform, binary) => {
+                fmu.add_binary(platform, "Demo", binary.to_vec());
+            }
+            Add::File(path, data) => {
+                fmu.add_file(path, data.to_vec()).unwrap();
+            }
+        }
+    }
     fmu
+}
+
+fn sample() -> FmuArchive {
+    archive_adding(&SAMPLE)
 }
 
 /// A unique scratch directory under the target directory's tmp folder.
@@ -141,17 +164,7 @@ fn writes_are_byte_identical() {
     assert_eq!(a, b);
 
     // Insertion order does not matter either.
-    let mut reordered = FmuArchive::new(xml_with_guid(GUID_A));
-    reordered
-        .add_file("sources/model.c", b"/* c */".to_vec())
-        .unwrap()
-        .add_file("extra/ref.csv", b"t,x\n0,1\n".to_vec())
-        .unwrap()
-        .add_file("documentation/index.html", b"<html></html>".to_vec())
-        .unwrap();
-    reordered
-        .add_binary(Platform::Linux64, "Demo", b"\x7fELF linux".to_vec())
-        .add_binary(Platform::Win64, "Demo", b"MZ windows".to_vec());
+    let reordered = archive_adding(SAMPLE.iter().rev());
     assert_eq!(reordered.to_bytes().unwrap(), a);
 
     let dir = scratch("identical");

@@ -48,24 +48,16 @@ mod tests {
     fn default_initial_table() {
         use Causality as C;
         use Variability as V;
-        assert_eq!(
-            default_initial(C::Parameter, V::Fixed),
-            Some(Initial::Exact)
-        );
-        assert_eq!(
-            default_initial(C::CalculatedParameter, V::Tunable),
-            Some(Initial::Calculated)
-        );
-        assert_eq!(
-            default_initial(C::Output, V::Continuous),
-            Some(Initial::Calculated)
-        );
-        assert_eq!(
-            default_initial(C::Output, V::Constant),
-            Some(Initial::Exact)
-        );
-        assert_eq!(default_initial(C::Input, V::Continuous), None);
-        assert_eq!(default_initial(C::Independent, V::Continuous), None);
+        for (c, v, initial) in [
+            (C::Parameter, V::Fixed, Some(Initial::Exact)),
+            (C::CalculatedParameter, V::Tunable, Some(Initial::Calculated)),
+            (C::Output, V::Continuous, Some(Initial::Calculated)),
+            (C::Output, V::Constant, Some(Initial::Exact)),
+            (C::Input, V::Continuous, None),
+            (C::Independent, V::Continuous, None),
+        ] {
+            assert_eq!(default_initial(c, v), initial, "{c:?} {v:?}");
+        }
         assert!(!combination_allowed(C::Parameter, V::Continuous));
         assert!(!combination_allowed(C::Input, V::Fixed));
         assert!(!combination_allowed(C::Independent, V::Discrete));

@@ -2,12 +2,15 @@
 //! each); here, the descriptions they build.
 
 use fmu_build::*;
+// Short names for the variable tables of the test modules.
+use fmu_build::{Causality as C, Variability as V};
 
 mod guid;
 mod numbers;
 mod validate;
 mod xml;
 
+/// A Real with only `start` set.
 fn real(start: Option<f64>) -> VariableType {
     VariableType::Real {
         declared_type: None,
@@ -17,6 +20,25 @@ fn real(start: Option<f64>) -> VariableType {
         min: None,
         max: None,
         nominal: None,
+    }
+}
+
+/// An Integer with only `start` set.
+fn integer(start: Option<i32>) -> VariableType {
+    VariableType::Integer {
+        start,
+        min: None,
+        max: None,
+    }
+}
+
+/// An Enumeration of the type "Mode" of [`model`] with only `start` set.
+fn mode(start: Option<i32>) -> VariableType {
+    VariableType::Enumeration {
+        declared_type: "Mode".into(),
+        start,
+        min: None,
+        max: None,
     }
 }
 
@@ -72,53 +94,32 @@ fn model(variables: Vec<ScalarVariable>) -> ModelDescription {
 }
 
 fn three_variable_model() -> ModelDescription {
-    let mut g = var(
-        "g",
-        0,
-        Causality::Parameter,
-        Variability::Fixed,
-        None,
-        VariableType::Real {
-            declared_type: None,
-            unit: Some("m/s2".into()),
-            display_unit: None,
-            start: Some(9.80665),
-            min: Some(0.0),
-            max: None,
-            nominal: None,
-        },
-    );
+    let gravity = VariableType::Real {
+        declared_type: None,
+        unit: Some("m/s2".into()),
+        display_unit: None,
+        start: Some(9.80665),
+        min: Some(0.0),
+        max: None,
+        nominal: None,
+    };
+    let mut g = var("g", 0, C::Parameter, V::Fixed, None, gravity);
     g.description = "gravity \"g0\" < 10 & > 9".into();
-    let mode = var(
-        "mode",
-        0,
-        Causality::Input,
-        Variability::Discrete,
-        None,
-        VariableType::Enumeration {
-            declared_type: "Mode".into(),
-            start: Some(1),
-            min: None,
-            max: None,
-        },
-    );
-    let angle = var(
-        "angle",
-        1,
-        Causality::Output,
-        Variability::Continuous,
-        Some(Initial::Calculated),
-        VariableType::Real {
-            declared_type: None,
-            unit: Some("rad".into()),
-            display_unit: Some("deg".into()),
-            start: None,
-            min: None,
-            max: None,
-            nominal: Some(1e-3),
-        },
-    );
-    let mut md = model(vec![g, mode, angle]);
+    let angle = VariableType::Real {
+        declared_type: None,
+        unit: Some("rad".into()),
+        display_unit: Some("deg".into()),
+        start: None,
+        min: None,
+        max: None,
+        nominal: Some(1e-3),
+    };
+    let variables = vec![
+        g,
+        var("mode", 0, C::Input, V::Discrete, None, mode(Some(1))),
+        var("angle", 1, C::Output, V::Continuous, Some(Initial::Calculated), angle),
+    ];
+    let mut md = model(variables);
     md.description = "Three & more".into();
     md.version = "1.0".into();
     md.license = "MIT".into();

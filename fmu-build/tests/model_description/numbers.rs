@@ -33,22 +33,16 @@ fn f64_formatting_round_trips() {
 
 #[test]
 fn xml_uses_formatted_numbers() {
-    let md = model(vec![var(
-        "k",
-        0,
-        Causality::Parameter,
-        Variability::Fixed,
-        None,
-        VariableType::Real {
-            declared_type: None,
-            unit: None,
-            display_unit: None,
-            start: Some(1e-14),
-            min: Some(-1.5e300),
-            max: Some(1e7),
-            nominal: Some(4.330127018922193),
-        },
-    )]);
+    let k = VariableType::Real {
+        declared_type: None,
+        unit: None,
+        display_unit: None,
+        start: Some(1e-14),
+        min: Some(-1.5e300),
+        max: Some(1e7),
+        nominal: Some(4.330127018922193),
+    };
+    let md = model(vec![var("k", 0, C::Parameter, V::Fixed, None, k)]);
     md.validate().unwrap();
     assert!(md.to_xml().contains(
         "<Real start=\"1e-14\" min=\"-1.5e300\" max=\"10000000\" nominal=\"4.330127018922193\"/>"

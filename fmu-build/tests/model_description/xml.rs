@@ -82,66 +82,27 @@ fn assert_in_order(haystack: &str, needles: &[&str]) {
 
 #[test]
 fn one_of_each_variable_kind() {
+    let n = VariableType::Integer {
+        start: Some(-3),
+        min: Some(-10),
+        max: Some(10),
+    };
+    let mode = VariableType::Enumeration {
+        declared_type: "Mode".into(),
+        start: Some(3),
+        min: Some(1),
+        max: Some(3),
+    };
+    let label = VariableType::String {
+        start: Some("a<b".into()),
+    };
     let md = model(vec![
-        var(
-            "x",
-            0,
-            Causality::Output,
-            Variability::Continuous,
-            None,
-            real(None),
-        ),
-        var(
-            "n",
-            0,
-            Causality::Parameter,
-            Variability::Tunable,
-            None,
-            VariableType::Integer {
-                start: Some(-3),
-                min: Some(-10),
-                max: Some(10),
-            },
-        ),
-        var(
-            "on",
-            0,
-            Causality::Input,
-            Variability::Discrete,
-            None,
-            VariableType::Boolean { start: Some(true) },
-        ),
-        var(
-            "mode",
-            1,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            VariableType::Enumeration {
-                declared_type: "Mode".into(),
-                start: Some(3),
-                min: Some(1),
-                max: Some(3),
-            },
-        ),
-        var(
-            "label",
-            0,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            VariableType::String {
-                start: Some("a<b".into()),
-            },
-        ),
-        var(
-            "time",
-            1,
-            Causality::Independent,
-            Variability::Continuous,
-            None,
-            real(None),
-        ),
+        var("x", 0, C::Output, V::Continuous, None, real(None)),
+        var("n", 0, C::Parameter, V::Tunable, None, n),
+        var("on", 0, C::Input, V::Discrete, None, VariableType::Boolean { start: Some(true) }),
+        var("mode", 1, C::Parameter, V::Fixed, None, mode),
+        var("label", 0, C::Parameter, V::Fixed, None, label),
+        var("time", 1, C::Independent, V::Continuous, None, real(None)),
     ]);
     md.validate().unwrap();
     let xml = md.to_xml();
@@ -167,86 +128,23 @@ fn one_of_each_variable_kind() {
 fn initial_unknowns_rule() {
     let md = model(vec![
         // 1: parameter: never listed
-        var(
-            "p",
-            0,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            real(Some(1.0)),
-        ),
+        var("p", 0, C::Parameter, V::Fixed, None, real(Some(1.0))),
         // 2: output, initial exact: in Outputs but not an initial unknown
-        var(
-            "y_exact",
-            1,
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Exact),
-            real(Some(0.0)),
-        ),
+        var("y_exact", 1, C::Output, V::Continuous, Some(Initial::Exact), real(Some(0.0))),
         // 3: calculated parameter: listed
-        var(
-            "cp",
-            2,
-            Causality::CalculatedParameter,
-            Variability::Fixed,
-            None,
-            real(None),
-        ),
+        var("cp", 2, C::CalculatedParameter, V::Fixed, None, real(None)),
         // 4: input: never listed
-        var(
-            "u",
-            3,
-            Causality::Input,
-            Variability::Continuous,
-            None,
-            real(Some(0.0)),
-        ),
+        var("u", 3, C::Input, V::Continuous, None, real(Some(0.0))),
         // 5: output, initial calculated (explicit): listed
-        var(
-            "y_calc",
-            4,
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-            real(None),
-        ),
+        var("y_calc", 4, C::Output, V::Continuous, Some(Initial::Calculated), real(None)),
         // 6: output, initial approx: listed
-        var(
-            "y_approx",
-            5,
-            Causality::Output,
-            Variability::Discrete,
-            Some(Initial::Approx),
-            real(Some(1.0)),
-        ),
+        var("y_approx", 5, C::Output, V::Discrete, Some(Initial::Approx), real(Some(1.0))),
         // 7: local: never listed
-        var(
-            "l",
-            6,
-            Causality::Local,
-            Variability::Continuous,
-            None,
-            real(None),
-        ),
+        var("l", 6, C::Local, V::Continuous, None, real(None)),
         // 8: output with default initial (calculated): listed
-        var(
-            "y_default",
-            7,
-            Causality::Output,
-            Variability::Continuous,
-            None,
-            real(None),
-        ),
+        var("y_default", 7, C::Output, V::Continuous, None, real(None)),
         // 9: tunable calculated parameter with initial approx: listed
-        var(
-            "cp2",
-            8,
-            Causality::CalculatedParameter,
-            Variability::Tunable,
-            Some(Initial::Approx),
-            real(Some(2.0)),
-        ),
+        var("cp2", 8, C::CalculatedParameter, V::Tunable, Some(Initial::Approx), real(Some(2.0))),
     ]);
     md.validate().unwrap();
     assert_eq!(md.output_indices(), vec![2, 5, 6, 8]);
@@ -261,22 +159,8 @@ fn initial_unknowns_rule() {
 
     // Only parameters and inputs: no InitialUnknowns or Outputs element at all.
     let md = model(vec![
-        var(
-            "p",
-            0,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            real(Some(1.0)),
-        ),
-        var(
-            "u",
-            1,
-            Causality::Input,
-            Variability::Continuous,
-            None,
-            real(Some(0.0)),
-        ),
+        var("p", 0, C::Parameter, V::Fixed, None, real(Some(1.0))),
+        var("u", 1, C::Input, V::Continuous, None, real(Some(0.0))),
     ]);
     let xml = md.to_xml();
     assert!(!xml.contains("InitialUnknowns"));
