@@ -143,6 +143,26 @@ impl VariableType {
         }
     }
 
+    /// The numbers of a Real by attribute name (`start`, `min`, `max`,
+    /// `nominal`), in writing order; none for the other types.
+    pub(super) fn real_numbers(&self) -> Vec<(&'static str, Option<f64>)> {
+        match *self {
+            VariableType::Real {
+                start,
+                min,
+                max,
+                nominal,
+                ..
+            } => vec![
+                ("start", start),
+                ("min", min),
+                ("max", max),
+                ("nominal", nominal),
+            ],
+            _ => Vec::new(),
+        }
+    }
+
     pub(super) fn has_start(&self) -> bool {
         match self {
             VariableType::Real { start, .. } => start.is_some(),
@@ -331,6 +351,18 @@ pub struct DefaultExperiment {
     pub stop_time: Option<f64>,
     pub tolerance: Option<f64>,
     pub step_size: Option<f64>,
+}
+
+impl DefaultExperiment {
+    /// The numbers by attribute name, in writing order.
+    pub(super) fn numbers(&self) -> [(&'static str, Option<f64>); 4] {
+        [
+            ("startTime", self.start_time),
+            ("stopTime", self.stop_time),
+            ("tolerance", self.tolerance),
+            ("stepSize", self.step_size),
+        ]
+    }
 }
 
 /// `<CoSimulation>` capability flags (FMI 2.0 section 4.3.1). Every flag is

@@ -51,21 +51,14 @@ impl ModelDescription {
                 "variableNamingConvention \"{convention}\" must be \"flat\" or \"structured\""
             ));
         }
-        let mut names = HashSet::new();
-        for category in &self.log_categories {
-            if category.name.is_empty() {
-                errors.push("a log category has an empty name".into());
-            } else if !names.insert(category.name.as_str()) {
-                errors.push(format!("duplicate log category \"{}\"", category.name));
-            }
-        }
+        check_names(
+            errors,
+            self.log_categories.iter().map(|c| c.name.as_str()),
+            "a log category has an empty name",
+            |name| format!("duplicate log category \"{name}\""),
+        );
         if let Some(e) = &self.default_experiment {
-            for (what, value) in [
-                ("startTime", e.start_time),
-                ("stopTime", e.stop_time),
-                ("tolerance", e.tolerance),
-                ("stepSize", e.step_size),
-            ] {
+            for (what, value) in e.numbers() {
                 if let Some(v) = value {
                     check_finite(errors, &format!("DefaultExperiment {what}"), v);
                 }
@@ -124,13 +117,13 @@ impl ModelDescription {
     }
 
     fn validate_units_and_types(&self, errors: &mut Vec<String>) {
-        let mut unit_names = HashSet::new();
+        check_names(
+            errors,
+            self.unit_definitions.iter().map(|u| u.name.as_str()),
+            "a unit has an empty name",
+            |name| format!("duplicate unit \"{name}\""),
+        );
         for unit in &self.unit_definitions {
-            if unit.name.is_empty() {
-                errors.push("a unit has an empty name".into());
-            } else if !unit_names.insert(unit.name.as_str()) {
-                errors.push(format!("duplicate unit \"{}\"", unit.name));
-            }
             if let Some(b) = &unit.base_unit {
                 check_finite(
                     errors,
@@ -143,51 +136,38 @@ impl ModelDescription {
                     b.offset,
                 );
             }
-            let mut display_names = HashSet::new();
+            check_names(
+                errors,
+                unit.display_units.iter().map(|d| d.name.as_str()),
+                &format!("unit \"{}\" has a display unit with an empty name", unit.name),
+                |name| format!("unit \"{}\" defines display unit \"{name}\" twice", unit.name),
+            );
             for d in &unit.display_units {
-                if d.name.is_empty() {
-                    errors.push(format!(
-                        "unit \"{}\" has a display unit with an empty name",
-                        unit.name
-                    ));
-                } else if !display_names.insert(d.name.as_str()) {
-                    errors.push(format!(
-                        "unit \"{}\" defines display unit \"{}\" twice",
-                        unit.name, d.name
-                    ));
-                }
                 let what = format!("display unit \"{}\" of unit \"{}\"", d.name, unit.name);
                 check_finite(errors, &format!("{what} factor"), d.factor);
                 check_finite(errors, &format!("{what} offset"), d.offset);
             }
         }
 
-        let mut type_names = HashSet::new();
+        check_names(
+            errors,
+            self.type_definitions.iter().map(SimpleType::name),
+            "a type definition has an empty name",
+            |name| format!("duplicate type definition \"{name}\""),
+        );
         for ty in &self.type_definitions {
             let name = ty.name();
-            if name.is_empty() {
-                errors.push("a type definition has an empty name".into());
-            } else if !type_names.insert(name) {
-                errors.push(format!("duplicate type definition \"{name}\""));
-            }
             match ty {
                 SimpleType::Enumeration { items, .. } => {
                     if items.is_empty() {
                         errors.push(format!("enumeration type \"{name}\" has no items"));
                     }
-                    let mut item_names = HashSet::new();
-                    for item in items {
-                        if item.name.is_empty() {
-                            errors.push(format!(
-                                "enumeration type \"{name}\" has an item with an empty name"
-                            ));
-                        } else if !item_names.insert(item.name.as_str()) {
-                            errors.push(format!(
-                                "enumeration type \"{name}\" has item \"{}\" twice",
-                                item.name
-                            ));
-                        }
-                    }
+                    check_names(
+                        errors,
+                        items.iter().map(|item| item.name.as_str()),
+                        &format!("enumeration type \"{name}\" has an item with an empty name"),
+                        |item| format!("enumeration type \"{name}\" has item \"{item}\" twice"),
+                    );
                 }
                 SimpleType::Real {
                     unit, display_unit, ..
@@ -294,7 +274,7 @@ impl ModelDescription {
                 start,
                 min,
                 max,
-                nominal,
+                ..
             } => {
                 let mut effective_unit = unit.as_deref();
                 let mut effective_display = display_unit.as_deref();
@@ -318,14 +298,9 @@ impl ModelDescription {
                     }
                 }
                 self.check_unit_ref(errors, what, effective_unit, effective_display);
-                for (name, value) in [
-                    ("start", start),
-                    ("min", min),
-                    ("max", max),
-                    ("nominal", nominal),
-                ] {
+                for (name, value) in ty.real_numbers() {
                     if let Some(x) = value {
-                        check_finite(errors, &format!("{what} {name}"), *x);
+                        check_finite(errors, &format!("{what} {name}"), x);
                     }
                 }
                 check_range(errors, what, *start, *min, *max);
@@ -380,6 +355,24 @@ impl ModelDescription {
                     line.trim()
                 ));
             }
+        }
+    }
+}
+
+/// Reports each empty name among `names` with `empty`, and each repeated one
+/// with `twice(name)`.
+fn check_names<'a>(
+    errors: &mut Vec<String>,
+    names: impl IntoIterator<Item = &'a str>,
+    empty: &str,
+    twice: impl Fn(&str) -> String,
+) {
+    let mut seen = HashSet::new();
+    for name in names {
+        if name.is_empty() {
+            errors.push(empty.to_string());
+        } else if !seen.insert(name) {
+            errors.push(twice(name));
         }
     }
 }

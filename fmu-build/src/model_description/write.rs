@@ -75,6 +75,11 @@ impl Attrs {
             None => self,
         }
     }
+    fn reals(self, numbers: impl IntoIterator<Item = (&'static str, Option<f64>)>) -> Self {
+        numbers
+            .into_iter()
+            .fold(self, |attrs, (name, value)| attrs.real(name, value))
+    }
     fn int<T: ToString>(self, name: &'static str, value: Option<T>) -> Self {
         match value {
             Some(v) => self.text(name, &v.to_string()),
@@ -211,11 +216,7 @@ impl ModelDescription {
             w.empty(
                 1,
                 "DefaultExperiment",
-                Attrs::default()
-                    .real("startTime", e.start_time)
-                    .real("stopTime", e.stop_time)
-                    .real("tolerance", e.tolerance)
-                    .real("stepSize", e.step_size),
+                Attrs::default().reals(e.numbers()),
             );
         }
 
@@ -350,18 +351,12 @@ impl ModelDescription {
                     declared_type,
                     unit,
                     display_unit,
-                    start,
-                    min,
-                    max,
-                    nominal,
+                    ..
                 } => Attrs::default()
                     .opt_text("declaredType", declared_type.as_deref())
                     .opt_text("unit", unit.as_deref())
                     .opt_text("displayUnit", display_unit.as_deref())
-                    .real("start", *start)
-                    .real("min", *min)
-                    .real("max", *max)
-                    .real("nominal", *nominal),
+                    .reals(v.ty.real_numbers()),
                 VariableType::Integer { start, min, max } => Attrs::default()
                     .int("start", *start)
                     .int("min", *min)
