@@ -40,86 +40,22 @@ same_type!(
     fmi2StepFinished,
 );
 
-// Every function typedef but fmi2Instantiate's (which names the callback struct, a
-// type of each crate's own) is the very official type.
-same_type!(
-    fmi2GetTypesPlatformTYPE,
-    fmi2GetVersionTYPE,
-    fmi2SetDebugLoggingTYPE,
-    fmi2FreeInstanceTYPE,
-    fmi2SetupExperimentTYPE,
-    fmi2EnterInitializationModeTYPE,
-    fmi2ExitInitializationModeTYPE,
-    fmi2TerminateTYPE,
-    fmi2ResetTYPE,
-    fmi2GetRealTYPE,
-    fmi2GetIntegerTYPE,
-    fmi2GetBooleanTYPE,
-    fmi2GetStringTYPE,
-    fmi2SetRealTYPE,
-    fmi2SetIntegerTYPE,
-    fmi2SetBooleanTYPE,
-    fmi2SetStringTYPE,
-    fmi2GetFMUstateTYPE,
-    fmi2SetFMUstateTYPE,
-    fmi2FreeFMUstateTYPE,
-    fmi2SerializedFMUstateSizeTYPE,
-    fmi2SerializeFMUstateTYPE,
-    fmi2DeSerializeFMUstateTYPE,
-    fmi2GetDirectionalDerivativeTYPE,
-    fmi2SetRealInputDerivativesTYPE,
-    fmi2GetRealOutputDerivativesTYPE,
-    fmi2DoStepTYPE,
-    fmi2CancelStepTYPE,
-    fmi2GetStatusTYPE,
-    fmi2GetRealStatusTYPE,
-    fmi2GetIntegerStatusTYPE,
-    fmi2GetBooleanStatusTYPE,
-    fmi2GetStringStatusTYPE,
-);
 
-/// Each exported function has exactly the official typedef (33 of them directly).
-macro_rules! official_typedef {
-    ($($f:ident : $t:ident),* $(,)?) => {
+#[path = "common/fmi2_functions.rs"]
+#[macro_use]
+mod fmi2_functions;
+
+/// Every function typedef but fmi2Instantiate's (which names the callback struct, a
+/// type of each crate's own) is the very official type, and each of those 33 exported
+/// functions has exactly it.
+macro_rules! official_typedefs {
+    ($first:ident : $first_ty:ident; $($f:ident : $t:ident),* $(,)?) => {
+        same_type!($($t),*);
         $(const _: sys::$t = Some(ffi::$f);)*
     };
 }
 
-official_typedef!(
-    fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE,
-    fmi2GetVersion: fmi2GetVersionTYPE,
-    fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE,
-    fmi2FreeInstance: fmi2FreeInstanceTYPE,
-    fmi2SetupExperiment: fmi2SetupExperimentTYPE,
-    fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE,
-    fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
-    fmi2Terminate: fmi2TerminateTYPE,
-    fmi2Reset: fmi2ResetTYPE,
-    fmi2GetReal: fmi2GetRealTYPE,
-    fmi2GetInteger: fmi2GetIntegerTYPE,
-    fmi2GetBoolean: fmi2GetBooleanTYPE,
-    fmi2GetString: fmi2GetStringTYPE,
-    fmi2SetReal: fmi2SetRealTYPE,
-    fmi2SetInteger: fmi2SetIntegerTYPE,
-    fmi2SetBoolean: fmi2SetBooleanTYPE,
-    fmi2SetString: fmi2SetStringTYPE,
-    fmi2GetFMUstate: fmi2GetFMUstateTYPE,
-    fmi2SetFMUstate: fmi2SetFMUstateTYPE,
-    fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
-    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE,
-    fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
-    fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE,
-    fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
-    fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE,
-    fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
-    fmi2DoStep: fmi2DoStepTYPE,
-    fmi2CancelStep: fmi2CancelStepTYPE,
-    fmi2GetStatus: fmi2GetStatusTYPE,
-    fmi2GetRealStatus: fmi2GetRealStatusTYPE,
-    fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
-    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE,
-    fmi2GetStringStatus: fmi2GetStringStatusTYPE,
-);
+fmi2_functions!(official_typedefs);
 
 // fmi2Instantiate: our typedef is the official one with the callback struct swapped
 // for ours. Spelled out with the official parameter types, it is the exported function's

@@ -273,8 +273,10 @@ macro_rules! input {
     };
 }
 
-macro_rules! output {
-    ($name:literal, $vr:literal, $unit:literal, $display:expr, |$o:ident| $get:expr, $desc:literal) => {
+/// An output of either model: `$access` is the Access variant that reads it from the
+/// model's outputs `$ty`.
+macro_rules! output_of {
+    ($access:ident, $ty:ty, $name:literal, $vr:literal, $unit:literal, $display:expr, |$o:ident| $get:expr, $desc:literal) => {
         Var {
             name: $name,
             vr: $vr,
@@ -284,25 +286,17 @@ macro_rules! output {
             min: None,
             max: None,
             description: $desc,
-            access: Access::Output(|$o: &Outputs| $get),
+            access: Access::$access(|$o: &$ty| $get),
         }
     };
 }
 
+macro_rules! output {
+    ($($t:tt)*) => { output_of!(Output, Outputs, $($t)*) };
+}
+
 macro_rules! loads_output {
-    ($name:literal, $vr:literal, $unit:literal, $display:expr, |$o:ident| $get:expr, $desc:literal) => {
-        Var {
-            name: $name,
-            vr: $vr,
-            causality: Causality::Output,
-            unit: Some($unit),
-            display_unit: $display,
-            min: None,
-            max: None,
-            description: $desc,
-            access: Access::LoadsOutput(|$o: &LoadsOutputs| $get),
-        }
-    };
+    ($($t:tt)*) => { output_of!(LoadsOutput, LoadsOutputs, $($t)*) };
 }
 
 macro_rules! param {

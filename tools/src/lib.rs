@@ -31,6 +31,19 @@ pub mod sweep;
 /// Errors are messages for the user.
 pub type Result<T> = std::result::Result<T, String>;
 
+/// The `main` of a tools binary: `run` on the command line's arguments; an error is
+/// printed after the binary's name and makes the exit status 1.
+pub fn cli_main(name: &str, run: fn(&[String]) -> Result<()>) -> std::process::ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{name}: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
 /// Writes `text` to `path`, creating its folder; the error names the file.
 pub fn write(path: &std::path::Path, text: impl AsRef<[u8]>) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {

@@ -217,12 +217,5 @@ fn run(args: &[String]) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("quadblast-model: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    quadblast_tools::cli_main("quadblast-model", run)
 }

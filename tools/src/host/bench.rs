@@ -26,6 +26,15 @@ fn median(values: &[f64]) -> f64 {
     }
 }
 
+/// Median, minimum and maximum of timed samples, as JSON.
+pub fn stats(v: &[f64]) -> Value {
+    json!({
+        "median": median(v),
+        "min": v.iter().copied().fold(f64::INFINITY, f64::min),
+        "max": v.iter().copied().fold(0.0, f64::max),
+    })
+}
+
 /// `runs` timed runs of each loop; the figures as JSON.
 pub fn importer_bench(fmu: &Path, runs: usize) -> crate::Result<Value> {
     let import = import(fmu)?;
@@ -44,13 +53,6 @@ pub fn importer_bench(fmu: &Path, runs: usize) -> crate::Result<Value> {
             worst = worst.max(compare_terminal(&names, &values, &expected)?);
         }
     }
-    let stats = |v: &[f64]| {
-        json!({
-            "median": median(v),
-            "min": v.iter().copied().fold(f64::INFINITY, f64::min),
-            "max": v.iter().copied().fold(0.0, f64::max),
-        })
-    };
     Ok(json!({
         "importer": "fmi crate 0.8 (Rust), no Python",
         "runs": plain.len(),

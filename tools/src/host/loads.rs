@@ -92,17 +92,6 @@ pub fn loads_importer_check(fmu: &Path) -> crate::Result<Vec<String>> {
     Ok(lines)
 }
 
-fn median(values: &[f64]) -> f64 {
-    let mut v = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 /// µs per fmi2SetReal (the 13 pose inputs) + fmi2DoStep at h = 1e-4 s over the default
 /// 90 ms (the pulse included), median over `runs` runs; and the same at 1e-3 s.
 pub fn loads_importer_bench(fmu: &Path, runs: usize) -> crate::Result<Value> {
@@ -126,11 +115,7 @@ pub fn loads_importer_bench(fmu: &Path, runs: usize) -> crate::Result<Value> {
             json!({
                 "step_size_s": h,
                 "steps_per_run": grid.len(),
-                "us_per_set_real_and_do_step": {
-                    "median": median(&us),
-                    "min": us.iter().copied().fold(f64::INFINITY, f64::min),
-                    "max": us.iter().copied().fold(0.0, f64::max),
-                },
+                "us_per_set_real_and_do_step": super::bench::stats(&us),
             }),
         );
     }
