@@ -61,13 +61,9 @@ impl Piece {
 
 const EMPTY_PIECE: Piece = Piece { key: u64::MAX, mid: 0.0, inv_half: 0.0, poly: [[0.0; Q]; CHEB_N], dewey_ok: false };
 
-/// Pieces built so far, process-wide, by front law, W^(1/3) and key: the simulations of a
-/// sweep share their charge, and a piece costs some 300 powers (a third of a short
-/// run's set-up and first steps). A piece depends only on these, so where it comes
-/// from changes no result. At most SHARED_MAX are kept (about 2 MB); then it starts
-/// again.
-static SHARED_PIECES: std::sync::Mutex<Option<std::collections::HashMap<[u64; 5], Piece>>> = std::sync::Mutex::new(None);
-const SHARED_MAX: usize = 4096;
+/// Pieces built so far, process-wide, by front law, W^(1/3) and key: a piece costs some
+/// 300 powers (a third of a short run's set-up and first steps).
+static SHARED_PIECES: super::shared::Store<[u64; 5], Piece> = super::shared::Store::new();
 
 /// Arrival time of the front t_a(r) = t_det + integral_0^r dx / c(x) (SPEC 3.4).
 ///
@@ -242,20 +238,7 @@ impl ArrivalTime {
     /// The piece `key` from the process-wide store, built and stored if missing.
     fn shared_piece(&self, key: u64) -> Piece {
         let id = [self.front.a.to_bits(), self.front.b.to_bits(), self.front.c_inf.to_bits(), self.w13.to_bits(), key];
-        // A panic elsewhere while holding the lock leaves the map as it was: still usable.
-        let shared = || SHARED_PIECES.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(p) = shared().as_ref().and_then(|m| m.get(&id).copied()) {
-            return p;
-        }
-        // Built outside the lock.
-        let piece = self.build_piece(key);
-        let mut guard = shared();
-        let map = guard.get_or_insert_with(Default::default);
-        if map.len() >= SHARED_MAX {
-            map.clear();
-        }
-        map.insert(id, piece);
-        piece
+        SHARED_PIECES.get_or_build(id, || self.build_piece(key))
     }
 
     fn build_piece(&self, key: u64) -> Piece {

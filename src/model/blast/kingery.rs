@@ -66,8 +66,7 @@ const EMPTY_CHEB: Cheb = Cheb { mid: 0.0, inv_half: 0.0, poly: [[0.0; Q]; CHEB_N
 const EMPTY: Piece = Piece { key: u64::MAX, split: f64::NAN, lower: EMPTY_CHEB, upper: EMPTY_CHEB, smooth: false, dewey_ok: false };
 
 /// Pieces built so far, process-wide, by parameters and key (as for the power-law front).
-static SHARED: std::sync::Mutex<Option<std::collections::HashMap<[u64; 6], Piece>>> = std::sync::Mutex::new(None);
-const SHARED_MAX: usize = 4096;
+static SHARED: super::shared::Store<[u64; 6], Piece> = super::shared::Store::new();
 
 impl Cheb {
     /// The first M quantities at distance d.
@@ -235,18 +234,7 @@ impl KbFront {
             Burst::Surface => 2u64,
         };
         let id = [burst, self.w.to_bits(), self.k_p.to_bits(), self.k_tau.to_bits(), key, Q as u64];
-        let shared = || SHARED.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(p) = shared().as_ref().and_then(|m| m.get(&id).copied()) {
-            return p;
-        }
-        let piece = self.build_piece(key);
-        let mut guard = shared();
-        let map = guard.get_or_insert_with(Default::default);
-        if map.len() >= SHARED_MAX {
-            map.clear();
-        }
-        map.insert(id, piece);
-        piece
+        SHARED.get_or_build(id, || self.build_piece(key))
     }
 
     /// Interpolants of the nine quantities on [lo, hi], from exact values at the

@@ -6,6 +6,7 @@
 mod arrival;
 mod dewey;
 mod kingery;
+mod shared;
 
 pub use arrival::ArrivalTime;
 pub use dewey::DeweyParams;
