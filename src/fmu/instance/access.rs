@@ -47,17 +47,18 @@ fn accessor_for(kind: Kind, get: bool) -> &'static str {
 
 impl Instance {
 
-    /// The checks shared by all Get/Set functions. `Ok(None)`: nvr = 0, nothing to do.
+    /// The checks shared by all Get/Set functions: the value references to access, or
+    /// the status the call returns at once (fmi2OK when nvr = 0: nothing to do).
     fn begin_access<'v>(
         &self,
         func: Func,
         nvr: usize,
         vr: Option<&'v [u32]>,
         values_present: bool,
-    ) -> Result<Option<&'v [u32]>, Status> {
+    ) -> Result<&'v [u32], Status> {
         self.enter(func)?;
         if nvr == 0 {
-            return Ok(None);
+            return Err(Status::Ok);
         }
         let Some(vr) = vr else {
             return Err(self.fail(func, &format!("vr is NULL with nvr = {nvr}")));
@@ -65,7 +66,7 @@ impl Instance {
         if !values_present {
             return Err(self.fail(func, &format!("value is NULL with nvr = {nvr}")));
         }
-        Ok(Some(vr))
+        Ok(vr)
     }
 
     fn lookup(&self, func: Func, vr: u32, space: Space) -> Result<&'static Var, Status> {
@@ -145,8 +146,7 @@ impl Instance {
     pub fn get_real(&mut self, nvr: usize, vr: Option<&[u32]>, values: Option<&mut [f64]>) -> Status {
         let func = Func::GetReal;
         let vr = match self.begin_access(func, nvr, vr, values.is_some()) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
@@ -174,8 +174,7 @@ impl Instance {
     pub fn get_integer(&mut self, nvr: usize, vr: Option<&[u32]>, values: Option<&mut [i32]>) -> Status {
         let func = Func::GetInteger;
         let vr = match self.begin_access(func, nvr, vr, values.is_some()) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
@@ -193,8 +192,7 @@ impl Instance {
     pub fn get_boolean(&mut self, nvr: usize, vr: Option<&[u32]>, values: Option<&mut [i32]>) -> Status {
         let func = Func::GetBoolean;
         let vr = match self.begin_access(func, nvr, vr, values.is_some()) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
@@ -222,8 +220,7 @@ impl Instance {
 
     fn no_strings(&mut self, func: Func, nvr: usize, vr: Option<&[u32]>, values_present: bool) -> Status {
         let vr = match self.begin_access(func, nvr, vr, values_present) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         for &r in vr {
@@ -240,8 +237,7 @@ impl Instance {
     pub fn set_real(&mut self, nvr: usize, vr: Option<&[u32]>, values: Option<&[f64]>) -> Status {
         let func = Func::SetReal;
         let vr = match self.begin_access(func, nvr, vr, values.is_some()) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
@@ -269,8 +265,7 @@ impl Instance {
     pub fn set_integer(&mut self, nvr: usize, vr: Option<&[u32]>, values: Option<&[i32]>) -> Status {
         let func = Func::SetInteger;
         let vr = match self.begin_access(func, nvr, vr, values.is_some()) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
@@ -299,8 +294,7 @@ impl Instance {
     pub fn set_boolean(&mut self, nvr: usize, vr: Option<&[u32]>, values: Option<&[i32]>) -> Status {
         let func = Func::SetBoolean;
         let vr = match self.begin_access(func, nvr, vr, values.is_some()) {
-            Ok(Some(vr)) => vr,
-            Ok(None) => return Status::Ok,
+            Ok(vr) => vr,
             Err(s) => return s,
         };
         let Some(values) = values else { return Status::Error };
