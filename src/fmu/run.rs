@@ -5,11 +5,12 @@ use crate::model::loads::{LoadsOutputs, LoadsRun};
 use crate::model::{ModelError, Simulation};
 use crate::variables::{ModelKind, ModelTable};
 
-/// The run of an instance after fmi2ExitInitializationMode.
+/// The run of an instance after fmi2ExitInitializationMode, on the heap (the flight is
+/// some 8 kB, the loads' run 1.4 kB).
 #[derive(Debug, Clone)]
 pub enum Run {
-    Flight(Simulation),
-    Loads(LoadsRun),
+    Flight(Box<Simulation>),
+    Loads(Box<LoadsRun>),
 }
 
 impl Run {
@@ -39,7 +40,7 @@ impl Run {
     /// The flight, if this is one.
     pub fn flight(&self) -> Option<&Simulation> {
         match self {
-            Run::Flight(s) => Some(s),
+            Run::Flight(s) => Some(s.as_ref()),
             Run::Loads(_) => None,
         }
     }
@@ -64,8 +65,8 @@ impl Run {
     pub fn deserialize(model: &ModelTable, bytes: &[u8]) -> Result<Run, ModelError> {
         let guid = model.guid_str();
         Ok(match model.kind {
-            ModelKind::Flight => Run::Flight(Simulation::deserialize(bytes, guid)?),
-            ModelKind::Loads => Run::Loads(LoadsRun::deserialize(bytes, guid)?),
+            ModelKind::Flight => Run::Flight(Box::new(Simulation::deserialize(bytes, guid)?)),
+            ModelKind::Loads => Run::Loads(Box::new(LoadsRun::deserialize(bytes, guid)?)),
         })
     }
 }

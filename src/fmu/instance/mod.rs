@@ -342,12 +342,12 @@ impl Instance {
         let started = match self.data.model.kind {
             ModelKind::Flight => {
                 let thrust = [self.data.inputs[0], self.data.inputs[1], self.data.inputs[2], self.data.inputs[3]];
-                Simulation::new(&self.data.params, e.start_time, thrust, e.tolerance, e.stop_time).map(Run::Flight)
+                Simulation::new(&self.data.params, e.start_time, thrust, e.tolerance, e.stop_time).map(|s| Run::Flight(Box::new(s)))
             }
             ModelKind::Loads => {
                 // (The pose may still change before the first step: it is checked there.)
                 let pose = self.pose().ok();
-                LoadsRun::new(&self.data.params, e.start_time, pose.as_ref()).map(Run::Loads)
+                LoadsRun::new(&self.data.params, e.start_time, pose.as_ref()).map(|r| Run::Loads(Box::new(r)))
             }
         };
         match started {
