@@ -37,20 +37,7 @@ impl Piece {
     /// The first M quantities at x.
     #[inline]
     fn eval<const M: usize>(&self, x: f64) -> [f64; M] {
-        // Estrin's scheme for the degree-7 polynomials: three levels of products instead
-        // of Horner's seven dependent steps (this sits on the critical path of every
-        // sphere's loads).
-        let c = &self.poly;
-        let (x2, x4) = (x * x, (x * x) * (x * x));
-        let mut out = [0.0; M];
-        for q in 0..M {
-            let p01 = c[0][q] + c[1][q] * x;
-            let p23 = c[2][q] + c[3][q] * x;
-            let p45 = c[4][q] + c[5][q] * x;
-            let p67 = c[6][q] + c[7][q] * x;
-            out[q] = (p01 + p23 * x2) + (p45 + p67 * x2) * x4;
-        }
-        out
+        estrin(&self.poly, x)
     }
 
     #[inline]
@@ -271,6 +258,24 @@ impl ArrivalTime {
         }
         Piece { key, mid, inv_half, poly, dewey_ok }
     }
+}
+
+/// The first M of the degree-7 polynomials whose monomial coefficients are the rows of
+/// `c` (one column per quantity), at x, by Estrin's scheme: three levels of products
+/// instead of Horner's seven dependent steps (this sits on the critical path of every
+/// sphere's loads).
+#[inline]
+pub(super) fn estrin<const Q: usize, const M: usize>(c: &[[f64; Q]; CHEB_N], x: f64) -> [f64; M] {
+    let (x2, x4) = (x * x, (x * x) * (x * x));
+    let mut out = [0.0; M];
+    for q in 0..M {
+        let p01 = c[0][q] + c[1][q] * x;
+        let p23 = c[2][q] + c[3][q] * x;
+        let p45 = c[4][q] + c[5][q] * x;
+        let p67 = c[6][q] + c[7][q] * x;
+        out[q] = (p01 + p23 * x2) + (p45 + p67 * x2) * x4;
+    }
+    out
 }
 
 /// Chebyshev coefficients (first one halved) from values at the Chebyshev nodes.

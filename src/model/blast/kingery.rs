@@ -13,7 +13,7 @@
 //! is computed exactly. A piece depends only on its key and the parameters, so the value
 //! at d never depends on the history of calls.
 
-use super::arrival::{chebyshev_coefficients, monomial, CHEB_N, KEY_SHIFT, SLOTS};
+use super::arrival::{chebyshev_coefficients, estrin, monomial, CHEB_N, KEY_SHIFT, SLOTS};
 use super::dewey::{dewey_fit, DeweyParams, DEWEY_FITS};
 use super::DEWEY_S0;
 use crate::model::kingery_bulmash::{self as kb, Burst, Quantity};
@@ -72,18 +72,7 @@ impl Cheb {
     /// The first M quantities at distance d.
     #[inline]
     fn eval<const M: usize>(&self, d: f64) -> [f64; M] {
-        let x = (d - self.mid) * self.inv_half;
-        let c = &self.poly;
-        let (x2, x4) = (x * x, (x * x) * (x * x));
-        let mut out = [0.0; M];
-        for q in 0..M {
-            let p01 = c[0][q] + c[1][q] * x;
-            let p23 = c[2][q] + c[3][q] * x;
-            let p45 = c[4][q] + c[5][q] * x;
-            let p67 = c[6][q] + c[7][q] * x;
-            out[q] = (p01 + p23 * x2) + (p45 + p67 * x2) * x4;
-        }
-        out
+        estrin(&self.poly, (d - self.mid) * self.inv_half)
     }
 }
 
