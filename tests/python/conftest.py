@@ -88,12 +88,24 @@ def pytest_sessionfinish(session, exitstatus):
         session.exitstatus = 1
 
 
+def existing_fmu(path, variable):
+    """The FMU at `path` as a string; a failure naming how to build it if it is missing."""
+    if not path.is_file():
+        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu` (or set {variable})")
+    return str(path)
+
+
+def extracted(fmu, prefix):
+    """The FMU extracted into a temporary folder, removed afterwards (a fixture body)."""
+    d = tempfile.mkdtemp(prefix=prefix)
+    fmpy.extract(fmu, unzipdir=d)
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
+
+
 @pytest.fixture(scope="session")
 def fmu():
-    path = fmu_path()
-    if not path.is_file():
-        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu` (or set QUADBLAST_FMU)")
-    return str(path)
+    return existing_fmu(fmu_path(), "QUADBLAST_FMU")
 
 
 @pytest.fixture(scope="session")
@@ -103,10 +115,7 @@ def md(fmu):
 
 @pytest.fixture(scope="session")
 def loads_fmu():
-    path = loads_fmu_path()
-    if not path.is_file():
-        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu` (or set QUADBLAST_LOADS_FMU)")
-    return str(path)
+    return existing_fmu(loads_fmu_path(), "QUADBLAST_LOADS_FMU")
 
 
 @pytest.fixture(scope="session")
@@ -116,10 +125,7 @@ def loads_md(loads_fmu):
 
 @pytest.fixture(scope="session")
 def loads_unzipdir(loads_fmu):
-    d = tempfile.mkdtemp(prefix="quadblast-loads-fmu-")
-    fmpy.extract(loads_fmu, unzipdir=d)
-    yield d
-    shutil.rmtree(d, ignore_errors=True)
+    yield from extracted(loads_fmu, "quadblast-loads-fmu-")
 
 
 @pytest.fixture(scope="session")
@@ -131,18 +137,14 @@ def loads_vr(loads_md):
 @pytest.fixture(scope="session", params=["QuadBlast", "QuadBlastLoads"])
 def any_fmu(request):
     """Each packaged FMU in turn, for the checks both must pass."""
-    path = fmu_path() if request.param == "QuadBlast" else loads_fmu_path()
-    if not path.is_file():
-        pytest.fail(f"no FMU at {path}: run `cargo xtask fmu`")
-    return str(path)
+    if request.param == "QuadBlast":
+        return existing_fmu(fmu_path(), "QUADBLAST_FMU")
+    return existing_fmu(loads_fmu_path(), "QUADBLAST_LOADS_FMU")
 
 
 @pytest.fixture(scope="session")
 def unzipdir(fmu):
-    d = tempfile.mkdtemp(prefix="quadblast-fmu-")
-    fmpy.extract(fmu, unzipdir=d)
-    yield d
-    shutil.rmtree(d, ignore_errors=True)
+    yield from extracted(fmu, "quadblast-fmu-")
 
 
 @pytest.fixture(scope="session")

@@ -1,22 +1,14 @@
 //! QuadBlast's `documentation/index.html`.
 
 use super::figure::default_scenario_figure;
-use super::{html_escape, html_table, refused_parameter_rows, variable_rows};
+use super::{html_escape, html_table, page_head, refused_parameter_rows, variable_rows};
 use crate::model_description::model_description;
 use quadblast::variables::{enum_types, Causality, CITATION, DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME, LOG_CATEGORIES, QUADBLAST};
 
 /// The FMU's `documentation/index.html`: a complete standalone page.
 pub fn documentation_html() -> String {
     let md = model_description();
-    let mut h = String::new();
-    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    h.push_str("<title>QuadBlast FMU</title>\n<style>\n");
-    h.push_str("body{font-family:system-ui,sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\n");
-    h.push_str("table{border-collapse:collapse;margin:1em 0;font-size:0.92em}\n");
-    h.push_str("th,td{border:1px solid #bbb;padding:0.25em 0.5em;vertical-align:top;text-align:left}\n");
-    h.push_str("th{background:#eee}\ncode{font-family:ui-monospace,monospace}\n");
-    h.push_str("</style>\n</head>\n<body>\n");
-    h.push_str("<h1>QuadBlast</h1>\n");
+    let mut h = page_head("QuadBlast");
     h.push_str(&format!(
         "<p>FMI 2.0 Co-Simulation FMU, version {}, GUID <code>{}</code>.</p>\n",
         html_escape(&md.version),

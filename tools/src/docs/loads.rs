@@ -3,7 +3,7 @@
 
 use super::figure::{svg_panels, Panel};
 use super::markdown::{markdown_rows, md_table, refused_table_of};
-use super::{html_escape, html_table, refused_parameter_rows_of, variable_rows};
+use super::{html_escape, html_table, page_head, refused_parameter_rows_of, variable_rows};
 use crate::model_description::model_description_of;
 use quadblast::model::loads::{LoadsRun, Pose};
 use quadblast::model::Parameters;
@@ -105,14 +105,7 @@ fn figure() -> String {
 /// The FMU's `documentation/index.html` of QuadBlastLoads: a complete standalone page.
 pub fn loads_documentation_html() -> String {
     let md = model_description_of(&LOADS);
-    let mut h = String::new();
-    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    h.push_str("<title>QuadBlastLoads FMU</title>\n<style>\n");
-    h.push_str("body{font-family:system-ui,sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\n");
-    h.push_str("table{border-collapse:collapse;margin:1em 0;font-size:0.92em}\n");
-    h.push_str("th,td{border:1px solid #bbb;padding:0.25em 0.5em;vertical-align:top;text-align:left}\n");
-    h.push_str("th{background:#eee}\ncode{font-family:ui-monospace,monospace}\n");
-    h.push_str("</style>\n</head>\n<body>\n<h1>QuadBlastLoads</h1>\n");
+    let mut h = page_head("QuadBlastLoads");
     h.push_str(&format!(
         "<p>FMI 2.0 Co-Simulation FMU, version {}, GUID <code>{}</code>: the blast and drag loads of QuadBlast alone, for a host that integrates the rigid body itself.</p>\n",
         html_escape(&md.version),

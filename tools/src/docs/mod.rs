@@ -27,6 +27,19 @@ use quadblast::variables::{Causality, Kind, ModelKind, ModelTable, Var, QUADBLAS
 pub const VARIABLES_MD_PATH: &str = "docs/variables.md";
 
 /// HTML text and attributes take the same escapes as XML attributes.
+/// The start of a standalone documentation page titled `title`, up to its first heading.
+fn page_head(title: &str) -> String {
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    h.push_str(&format!("<title>{title} FMU</title>\n<style>\n"));
+    h.push_str("body{font-family:system-ui,sans-serif;max-width:70em;margin:2em auto;padding:0 1em;line-height:1.45;color:#222}\n");
+    h.push_str("table{border-collapse:collapse;margin:1em 0;font-size:0.92em}\n");
+    h.push_str("th,td{border:1px solid #bbb;padding:0.25em 0.5em;vertical-align:top;text-align:left}\n");
+    h.push_str("th{background:#eee}\ncode{font-family:ui-monospace,monospace}\n");
+    h.push_str(&format!("</style>\n</head>\n<body>\n<h1>{title}</h1>\n"));
+    h
+}
+
 fn html_escape(text: &str) -> String {
     fmu_build::escape_attr(text)
 }
