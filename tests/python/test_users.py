@@ -1,4 +1,4 @@
-"""What the FMU carries for its users besides the binaries (issue 6): the reference
+"""What the FMU carries for its users besides the binaries: the reference
 result of the default experiment under extra/reference/ and the documentation page
 with its figure."""
 
