@@ -37,6 +37,8 @@ mod calls;
 mod shadow;
 #[path = "fuzz_calls/states.rs"]
 mod states;
+#[path = "fuzz_calls/values.rs"]
+mod values;
 
 use common::*;
 use quadblast::fmu::fmi2::*;
