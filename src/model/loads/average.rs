@@ -31,30 +31,34 @@ const BLAST_MOMENT: usize = 1;
 const DRAG_FORCE: usize = 2;
 const DRAG_MOMENT: usize = 3;
 
-/// Panels per step at most (each 15 load evaluations): the tolerance is met far below
-/// this except in degenerate steps (a host step of seconds over many pulses), whose
-/// shortfall is reported.
-pub(super) const MAX_PANELS: usize = 2000;
+/// Halvings of a panel per step at most (each 30 load evaluations), beyond the first
+/// panels: the tolerance is met far below this except in degenerate steps (a host step
+/// of seconds over many pulses), whose shortfall is reported.
+pub(super) const MAX_REFINEMENTS: usize = 2000;
 /// The round-off floor: this times the step's largest load (the forces' integrals and
 /// the moments' divided by the largest arm; a moment's floor times that arm).
 const ROUND_OFF: f64 = 64.0 * f64::EPSILON;
 /// Width of the first panels of a piece: a tenth of the shortest time scale of the
 /// loads after a front (a positive phase lasts 2-10 ms at the standoffs of interest,
 /// the wind decays over W^(1/3) / c_inf, 6 ms at 10 kg), so that no rule's nodes can
-/// straddle a decaying tail unseen. Past INITIAL_PANELS of them the panels double.
+/// straddle a decaying tail unseen. Past INITIAL_PANELS of them the panels double, but
+/// never beyond the time in which the vehicle turns by PANEL_ANGLE (the rotors' drag
+/// and the arms' loads vary with the attitude: a wide panel over many turns would
+/// alias them, its error estimate as blind as its rule).
 const PANEL_WIDTH: f64 = 1e-3;
 const INITIAL_PANELS: usize = 64;
+const PANEL_ANGLE: f64 = 0.25;
 
-/// The first panels of the piece [a, b]: PANEL_WIDTH wide, then doubling; one panel
-/// for a piece no longer than 1.5 PANEL_WIDTH.
-fn initial_panels(a: f64, b: f64) -> Vec<(f64, f64)> {
+/// The first panels of the piece [a, b]: PANEL_WIDTH wide (or `widest`, if less), then
+/// doubling up to `widest`; one panel for a piece no longer than 1.5 times the first.
+fn initial_panels(a: f64, b: f64, widest: f64) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
-    let (mut x, mut w) = (a, PANEL_WIDTH);
+    let (mut x, mut w) = (a, PANEL_WIDTH.min(widest));
     while b - x > 1.5 * w {
         out.push((x, x + w));
         x += w;
         if out.len() >= INITIAL_PANELS {
-            w *= 2.0;
+            w = (2.0 * w).min(widest);
         }
     }
     out.push((x, b));
@@ -171,12 +175,15 @@ pub fn integrate_step(model: &Model, pose: &Pose, t0: f64, t1: f64, cuts: &[f64]
             model.mode_at(mid, &pose.state_after(mid - t0))
         })
         .collect();
+    let rate = pose.rates.iter().map(|r| r * r).sum::<f64>().sqrt();
+    let widest = if rate > 0.0 { PANEL_ANGLE / rate } else { f64::INFINITY };
     let mut panels: Vec<Panel> = Vec::new();
     for (i, w) in bounds.windows(2).enumerate() {
-        for (a, b) in initial_panels(w[0], w[1]) {
+        for (a, b) in initial_panels(w[0], w[1], widest) {
             panels.push(Panel::new(model, pose, t0, a, b, i, &modes[i]));
         }
     }
+    let first = panels.len();
     let mut evaluations = 15 * panels.len();
     let arm = model.vehicle.offsets.iter().map(|r| r.norm()).fold(0.0, f64::max);
     let (error_ratio, magnitude) = loop {
@@ -200,7 +207,7 @@ pub fn integrate_step(model: &Model, pose: &Pose, t0: f64, t1: f64, cuts: &[f64]
         }
         let ratio = |e: &[f64; GROUPS]| (0..GROUPS).map(|g| if e[g] > 0.0 { e[g] / allowance[g] } else { 0.0 }).fold(0.0, f64::max);
         let total = ratio(&err);
-        if total <= 1.0 || panels.len() >= MAX_PANELS {
+        if total <= 1.0 || panels.len() - first >= MAX_REFINEMENTS {
             break (total, l1);
         }
         let worst = panels.iter().enumerate().filter(|(_, p)| !p.last).max_by(|x, y| ratio(&x.1.error).total_cmp(&ratio(&y.1.error)));

@@ -47,7 +47,10 @@ impl Pose {
         let q = [u[6], u[7], u[8], u[9]];
         // (Scaled first, so that a norm of 1e-200 or 1e200 does not under- or overflow.)
         let big = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let norm = if big > 0.0 { big * q.iter().map(|v| (v / big) * (v / big)).sum::<f64>().sqrt() } else { 0.0 };
+        let scaled = if big > 0.0 { q.iter().map(|v| (v / big) * (v / big)).sum::<f64>().sqrt() } else { 0.0 };
+        // (big * scaled is infinite for components near f64::MAX; the check only needs it
+        // to be large, and the normalisation divides by big and scaled in turn.)
+        let norm = big * scaled;
         if !(norm >= MIN_QUATERNION_NORM) {
             return Err(ModelError::BadInput(format!(
                 "the attitude inputs qw, qx, qy, qz = {}, {}, {}, {} have norm {norm:e}, below {MIN_QUATERNION_NORM:e}: they must be a unit quaternion (the FMU normalises them)",
@@ -57,7 +60,7 @@ impl Pose {
         Ok(Pose {
             position: [u[0], u[1], u[2]],
             velocity: [u[3], u[4], u[5]],
-            attitude: q.map(|v| v / norm),
+            attitude: q.map(|v| (v / big) / scaled),
             rates: [u[10], u[11], u[12]],
         })
     }

@@ -231,10 +231,10 @@ impl LoadsRun {
         if step.error_ratio > 1.0 && step.error_ratio.is_finite() && !self.shortfall_warned {
             self.shortfall_warned = true;
             self.validity.note(format!(
-                "the means of the step [{t0}, {t1}] s have an estimated error {:.3} times what quadrature_tolerance = {} allows: the step holds more pulses and kinks than {} panels resolve; shorter communication steps meet the tolerance",
+                "the means of the step [{t0}, {t1}] s have an estimated error {:.3} times what quadrature_tolerance = {} allows: the step holds more pulses and kinks than {} halvings of its panels resolve; shorter communication steps meet the tolerance",
                 step.error_ratio,
                 self.params.quadrature_tolerance,
-                super::average::MAX_PANELS
+                super::average::MAX_REFINEMENTS
             ));
         }
         self.outputs = next;

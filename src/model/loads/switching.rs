@@ -6,7 +6,7 @@
 //! state, so the step splits exactly where the flight's integrator steps onto an event.
 
 use super::pose::Pose;
-use crate::model::dynamics::{Mode, Model, EVENTS_PER_SPHERE, NE, TAIL_EVENTS};
+use crate::model::dynamics::{Mode, Model, State, EVENTS_PER_SPHERE, NE, TAIL_EVENTS};
 use crate::model::error::ModelError;
 use crate::model::vehicle::SPHERE_NAMES;
 
@@ -14,10 +14,12 @@ use crate::model::vehicle::SPHERE_NAMES;
 /// The front and wind functions are monotone in time (a sphere's distance to the charge
 /// changes far slower than the front moves), so their ends alone would do; the drag
 /// kinks' functions vary on the scale of the wind's decay (milliseconds), which this
-/// resolves. The samples also check the clearance of the spheres to the charge: a
-/// sphere that crossed the charge between two of them would have to move at some
-/// 1000 m/s.
+/// resolves. The samples also check the clearance of the spheres to the charge, and
+/// between two of them [`clear_between`] proves it stays positive.
 const SAMPLE_SPACING: f64 = 1e-4;
+/// Below this (m) the clearance counts as none: a sphere that comes within a nanometre
+/// of the charge reaches it.
+const CONTACT: f64 = 1e-9;
 /// At most this many sample intervals per step (a step of more than 0.4 s).
 const MAX_SAMPLES: usize = 4096;
 
@@ -80,8 +82,36 @@ pub(crate) fn bracketed_root(f: impl Fn(f64) -> f64, mut a: f64, mut fa: f64, mu
     0.5 * (a + b)
 }
 
+/// The smallest clearance of the spheres' surfaces to the charge in state y, with the
+/// sphere.
+fn clearance_of(model: &Model, y: &State) -> (f64, usize) {
+    model.sphere_distances(y).map_or((f64::INFINITY, 0), |d| model.clearance_from(&d))
+}
+
+fn inside(model: &Model, (clearance, i): (f64, usize), time: f64) -> ModelError {
+    let radius = model.vehicle.radii[i];
+    ModelError::InsideCharge { sphere: SPHERE_NAMES[i], distance: (clearance + radius).max(0.0), radius, time }
+}
+
+/// That the clearance stays positive on [a, b], given its values ca, cb > 0 at the ends:
+/// it changes no faster than `speed` (G's speed plus the body rate times the largest
+/// arm), so it cannot reach zero inside where ca + cb > speed (b - a); elsewhere the
+/// interval is halved. An error where it reaches CONTACT.
+fn clear_between(model: &Model, pose: &Pose, t0: f64, (a, ca): (f64, f64), (b, cb): (f64, f64), speed: f64) -> Result<(), ModelError> {
+    if ca + cb > speed * (b - a) {
+        return Ok(());
+    }
+    let m = 0.5 * (a + b);
+    let c = clearance_of(model, &pose.state_after(m - t0));
+    if c.0 <= CONTACT || !(m > a && m < b) || speed * (b - a) <= CONTACT {
+        return Err(inside(model, c, m));
+    }
+    clear_between(model, pose, t0, (a, ca), (m, c.0), speed)?;
+    clear_between(model, pose, t0, (m, c.0), (b, cb), speed)
+}
+
 /// The switching times strictly inside (t0, t1), ascending, for the pose given at t0;
-/// an error where a sphere's surface reaches the charge at one of the samples.
+/// an error where a sphere's surface reaches the charge within the step.
 pub fn switching_times(model: &Model, pose: &Pose, t0: f64, t1: f64) -> Result<Vec<f64>, ModelError> {
     let Some(_) = &model.blast else { return Ok(Vec::new()) };
     let span = t1 - t0;
@@ -91,18 +121,23 @@ pub fn switching_times(model: &Model, pose: &Pose, t0: f64, t1: f64) -> Result<V
     let none = Mode::default();
     let mut roots = Vec::new();
     // The front, wind and tail events (they do not depend on the mode), and the clearance.
+    let arm = model.vehicle.offsets.iter().map(|r| r.norm()).fold(0.0, f64::max);
+    let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let speed = norm(&pose.velocity) + norm(&pose.rates) * arm;
     let mut g_prev = [f64::NAN; NE];
     let mut s_prev = t0;
+    let mut c_prev = f64::NAN;
     for j in 0..=n {
         let s = at(j);
         let y = state(s);
-        if let Some(d) = model.sphere_distances(&y) {
-            let (clearance, i) = model.clearance_from(&d);
-            if clearance <= 0.0 {
-                let radius = model.vehicle.radii[i];
-                return Err(ModelError::InsideCharge { sphere: SPHERE_NAMES[i], distance: clearance + radius, radius, time: s });
-            }
+        let c = clearance_of(model, &y);
+        if c.0 <= CONTACT {
+            return Err(inside(model, c, s));
         }
+        if j > 0 {
+            clear_between(model, pose, t0, (s_prev, c_prev), (s, c.0), speed)?;
+        }
+        c_prev = c.0;
         let mut g = [f64::NAN; NE];
         model.events(s, &y, &none, &mut g);
         if j > 0 {

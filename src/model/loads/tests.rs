@@ -294,3 +294,52 @@ fn cancelling_and_unusable_loads_end_the_refinement() {
     assert!(matches!(e, crate::model::ModelError::NonFinite { .. }), "{e}");
     assert!(started.elapsed().as_secs_f64() < 5.0, "{:?}", started.elapsed());
 }
+
+#[test]
+fn a_long_step_of_a_tumbling_vehicle_meets_the_tolerance() {
+    // A host step of 3 s over a vehicle turning at 77 rad/s, the blast at 1 s in it: the
+    // rotors' drag varies with every turn. One step against 3000 steps of 1 ms on the
+    // same motion: the means agree and the tolerance is met (the panels stay within a
+    // quarter radian of turn, and the refinement is not cut short by their number).
+    let p = Parameters { detonation_time: 1.0, ..Parameters::default() };
+    let model = Model::new(&p);
+    let pose = tumbling(&p);
+    let (t0, t1) = (0.0, 3.0);
+    let whole = integrate_step(&model, &pose, t0, t1, &switching_times(&model, &pose, t0, t1).unwrap(), 1e-10, (0.0, 0.0));
+    assert!(whole.error_ratio <= 1.0, "tolerance not met: {} ({} evaluations)", whole.error_ratio, whole.evaluations);
+    let mut sum = [0.0; COMPONENTS];
+    let h = 1e-3;
+    for k in 0..3000 {
+        let (a, b) = (k as f64 * h, (k + 1) as f64 * h);
+        let piece = pose_of(&pose.state_after(a));
+        let step = integrate_step(&model, &piece, a, b, &switching_times(&model, &piece, a, b).unwrap(), 1e-10, (0.0, 0.0));
+        for c in 0..COMPONENTS {
+            sum[c] += step.integral[c];
+        }
+    }
+    let worst = worst_relative(&whole.integral, &sum, &whole.magnitude);
+    assert!(worst <= 1e-8, "{worst:e}");
+}
+
+#[test]
+fn a_sphere_crossing_the_charge_between_samples_fails_the_run() {
+    // 10 km/s straight through the charge: it is crossed between two of the 0.1-ms
+    // samples (1 m apart), and at 10 m/s within one sample interval of a 100-s step.
+    let p = Parameters::default();
+    for (vz, h) in [(1e4, 1e-3), (10.0, 100.0)] {
+        let through = Pose::from_inputs(&[0.0, 0.0, -0.5, 0.0, 0.0, vz, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap();
+        let e = LoadsRun::new(&p, 0.0, None).unwrap().advance(&through, h).unwrap_err();
+        assert!(e.to_string().contains("reaches the charge"), "vz = {vz}, h = {h}: {e}");
+    }
+    // Passing 8 cm beside the charge at 10 km/s is not a contact.
+    let beside = Pose::from_inputs(&[0.0, 0.27, -0.5, 0.0, 0.0, 1e4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap();
+    let model = Model::new(&p);
+    assert!(switching_times(&model, &beside, 0.0, 1e-3).is_ok());
+}
+
+#[test]
+fn a_huge_quaternion_is_normalised() {
+    let q = Pose::from_inputs(&[0.0, 2.5, -4.33, 0.0, 0.0, 0.0, 1.5e308, 1.5e308, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap();
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    assert!((q.attitude[0] - h).abs() < 1e-15 && (q.attitude[1] - h).abs() < 1e-15 && q.attitude[2] == 0.0, "{:?}", q.attitude);
+}
